@@ -10,6 +10,7 @@
 #include "registry/Registry.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace numels::mesh {
@@ -25,6 +26,8 @@ struct FunctionContext {
     const mesh::PolyMesh& mesh;
     const fields::FieldStore& fields;
     std::filesystem::path outputDir;
+    /// Set on a restart: histories keep their rows up to this time and append.
+    std::optional<double> resumeAfter;
 };
 
 class NUMELS_API FunctionObject {

@@ -13,7 +13,11 @@ ParamSpec RunOutput::parameters(const std::vector<std::string>& available) {
         .optional("progressInterval", ParamType::number, 1.0, "s",
                   "wall time between progress lines (0: every step)")
         .optional("functions", ParamType::objectList, nlohmann::json::array(), "",
-                  "function objects: probes, lineSample, ... (family function)");
+                  "function objects: probes, lineSample, ... (family function)")
+        .optional("checkpointInterval", ParamType::integer, 0, "",
+                  "steps between checkpoints besides write times and the end (0: write times only)")
+        .optional("checkpointWallInterval", ParamType::number, 0.0, "s",
+                  "wall time between checkpoints besides write times and the end (0: off)");
     return s;
 }
 
@@ -28,17 +32,21 @@ RunOutput::RunOutput(const Dict& section, const mesh::PolyMesh& mesh, std::files
                        "\n  fields of this run: " + dictionary::joinNames(available),
                    "fields");
     progressInterval_ = d.get<double>("progressInterval");
+    checkpointInterval_ = d.get<int>("checkpointInterval");
+    checkpointWallInterval_ = d.get<double>("checkpointWallInterval");
+    if (checkpointInterval_ < 0) d.fail("expected 0 or more steps", "checkpointInterval");
+    if (!(checkpointWallInterval_ >= 0)) d.fail("expected 0 or more seconds", "checkpointWallInterval");
     functionDicts_ = d.list("functions");
 }
 
-void RunOutput::makeFunctions(const fields::FieldStore& store) {
+void RunOutput::makeFunctions(const fields::FieldStore& store, std::optional<double> resumeAfter) {
     std::vector<std::string> names;
     for (const Dict& f : functionDicts_) {
         const std::string name = f.has("name") ? f.get<std::string>("name") : "";
         if (!name.empty() && std::find(names.begin(), names.end(), name) != names.end())
             f.fail("two function objects are named \"" + name + "\"; names must differ (they name files)", "name");
         names.push_back(name);
-        functions_.push_back(registry::Registry<FunctionObject>::instance().create({mesh_, store, dir_}, f));
+        functions_.push_back(registry::Registry<FunctionObject>::instance().create({mesh_, store, dir_, resumeAfter}, f));
     }
 }
 
@@ -50,9 +58,18 @@ bool RunOutput::wants(const std::string& field) const {
     return std::find(fields_.begin(), fields_.end(), field) != fields_.end();
 }
 
-void RunOutput::open(io::Log& log) {
+void RunOutput::open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir) {
+    std::string removed;
+    if (!restart)
+        for (const auto& old : {dir_, checkpointDir})
+            if (std::filesystem::exists(old)) {
+                std::filesystem::remove_all(old);
+                removed += (removed.empty() ? "" : " and ") + old.string();
+            }
     std::filesystem::create_directories(dir_ / "vtk");
-    log.open(dir_ / "log.txt");
+    log.open(dir_ / "log.txt", restart);
+    if (!removed.empty()) log.info("fresh run: removed the earlier run's " + removed);
+    lastCheckpoint_ = wallSeconds();
     vtk_ = std::make_unique<io::VtkWriter>(mesh_);
     pvd_ = std::make_unique<io::PvdWriter>(dir_ / "case.pvd");
 }
@@ -73,6 +90,17 @@ std::filesystem::path RunOutput::writeLastGood(double time, const std::vector<io
     vtk_->write(file, arrays, time);
     return file;
 }
+
+nlohmann::json RunOutput::state() const { return {{"writes", nWrites_}}; }
+
+void RunOutput::restore(const nlohmann::json& state) { nWrites_ = state.at("writes").get<int>(); }
+
+bool RunOutput::checkpointDue(long step) const {
+    if (checkpointInterval_ > 0 && step % checkpointInterval_ == 0) return true;
+    return checkpointWallInterval_ > 0 && wallSeconds() - lastCheckpoint_ >= checkpointWallInterval_;
+}
+
+void RunOutput::checkpointWritten() { lastCheckpoint_ = wallSeconds(); }
 
 double RunOutput::wallSeconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -1,8 +1,10 @@
 #pragma once
 // What a run writes (DESIGN.md §7), from the "output" section: fields as
 // VTK (output/vtk/*.vtu and output/case.pvd) at write times, and a progress
-// line per step or per interval of wall time.
-//   "output": {"fields": ["alpha", "U"], "progressInterval": 1, "functions": [...]}
+// line per step or per interval of wall time, and the schedule of checkpoints
+// (at every write time and the end, and optionally every N steps or S seconds).
+//   "output": {"fields": ["alpha", "U"], "progressInterval": 1, "functions": [...],
+//              "checkpointInterval": 0, "checkpointWallInterval": 600}
 #include "Export.hpp"
 #include "algorithm/FunctionObject.hpp"
 #include "dictionary/Dict.hpp"
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,13 +30,24 @@ public:
 
     const std::filesystem::path& dir() const { return dir_; }
     bool wants(const std::string& field) const;
+    const std::vector<std::string>& fields() const { return fields_; }
     /// Build output.functions once the run's fields are in the store (this
-    /// checks them, so `numels check` catches their errors too).
-    void makeFunctions(const fields::FieldStore& store);
+    /// checks them, so `numels check` catches their errors too); on a restart
+    /// their histories resume after `resumeAfter`.
+    void makeFunctions(const fields::FieldStore& store, std::optional<double> resumeAfter = std::nullopt);
     /// Run every function object after a step.
     void executeFunctions(double time, bool writeTime);
-    /// Create the output folder; called when the run starts (not by `check`).
-    void open(io::Log& log);
+    /// Create the output folder and open the log; called when the run starts
+    /// (not by `check`). A fresh run first removes what an earlier run left in
+    /// output/ and checkpoint/ (`checkpointDir`), so that no stale file is mixed
+    /// with its own; a restart keeps them and appends.
+    void open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir);
+    /// The counters a checkpoint keeps (writes so far), and their restoration.
+    nlohmann::json state() const;
+    void restore(const nlohmann::json& state);
+    /// A checkpoint is due after `step` (besides write times and the end).
+    bool checkpointDue(long step) const;
+    void checkpointWritten();
     /// Writes vtk/case_NNNNNN.vtu, NNNNNN counting the writes of the run (a
     /// write at the end time or at a steady state between two write times
     /// gets its own file), and adds it to case.pvd.
@@ -55,6 +69,8 @@ private:
     std::unique_ptr<io::VtkWriter> vtk_;
     std::unique_ptr<io::PvdWriter> pvd_;
     int nWrites_ = 0;
+    long checkpointInterval_;
+    double checkpointWallInterval_, lastCheckpoint_ = 0;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
     double lastProgress_ = -1e300;
 };

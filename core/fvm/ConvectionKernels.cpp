@@ -26,6 +26,24 @@ void convectiveDivergence(const mesh::PolyMesh& mesh, std::span<const double> fl
     }
 }
 
+void convectiveFaceFlux(const mesh::PolyMesh& mesh, std::span<const double> flux, std::span<const double> phi,
+                        std::span<const double> beta, std::span<const double> inflowValues,
+                        std::span<double> faceFlux) {
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const Index nInternal = mesh.nInternalFaces();
+    for (Index f = 0; f < nInternal; ++f) {
+        const double F = flux[f];
+        const Index donor = F >= 0 ? own[f] : nei[f];
+        const Index acceptor = F >= 0 ? nei[f] : own[f];
+        faceFlux[f] = F * (phi[donor] + beta[f] * (phi[acceptor] - phi[donor]));
+    }
+    for (Index f = nInternal; f < mesh.nFaces(); ++f) {
+        const double F = flux[f];
+        faceFlux[f] = F * (F >= 0 ? phi[own[f]] : inflowValues[f - nInternal]);
+    }
+}
+
 void ConvectionOperator::setPattern(const mesh::PolyMesh& mesh) {
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();

@@ -22,6 +22,11 @@ NUMELS_API void convectiveDivergence(const mesh::PolyMesh& mesh, std::span<const
                                      std::span<const double> phi, std::span<const double> beta,
                                      std::span<const double> inflowValues, std::span<double> div);
 
+/// The same face values as convectiveDivergence, as face fluxes: faceFlux[f] = F_f phi_f.
+NUMELS_API void convectiveFaceFlux(const mesh::PolyMesh& mesh, std::span<const double> flux,
+                                   std::span<const double> phi, std::span<const double> beta,
+                                   std::span<const double> inflowValues, std::span<double> faceFlux);
+
 /// The Jacobian of the theta-method with the weights frozen:
 ///     M = V/dt + theta * A(beta),
 /// A(beta) the convection operator of convectiveDivergence for fixed beta.

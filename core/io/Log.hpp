@@ -13,8 +13,11 @@ public:
     /// Terminal only until open() gives the file.
     Log() = default;
     explicit Log(const std::filesystem::path& file) { open(file); }
-    void open(const std::filesystem::path& file);
+    /// Writes to `file` from now on (appending keeps what a restarted run logged).
+    void open(const std::filesystem::path& file, bool append = false);
     void info(const std::string& line);
+    /// To the file only (what the terminal sees otherwise, e.g. main's error message).
+    void record(const std::string& line);
     /// Don't echo to the terminal (tests); the file still gets everything.
     void setQuiet(bool quiet) { quiet_ = quiet; }
 

@@ -74,4 +74,17 @@ void TimeControl::advance() {
     }
 }
 
+nlohmann::json TimeControl::state() const {
+    return {{"time", time_}, {"deltaT", deltaT_}, {"step", step_}};
+}
+
+void TimeControl::restore(const nlohmann::json& state) {
+    time_ = state.at("time").get<double>();
+    deltaT_ = state.at("deltaT").get<double>();
+    step_ = state.at("step").get<long>();
+    const double tol = 1e-9 * std::max(deltaT_, 1e-300);
+    writeIndex_ = static_cast<int>(std::floor((time_ + tol) / writeInterval_));
+    writeNow_ = false;
+}
+
 }  // namespace numels::time

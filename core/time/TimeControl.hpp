@@ -5,6 +5,8 @@
 #include "Export.hpp"
 #include "dictionary/Dict.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace numels::time {
 
 class NUMELS_API TimeControl {
@@ -28,6 +30,12 @@ public:
     /// True when the time just reached is a write time (or the end).
     bool writeTime() const { return writeNow_; }
     int writeIndex() const { return writeIndex_; }
+
+    /// What a checkpoint keeps: time, step count and the current deltaT.
+    nlohmann::json state() const;
+    /// Continue from state(); endTime, writeInterval and the nominal deltaT are
+    /// the case's (a restart may extend endTime), the write index follows from the time.
+    void restore(const nlohmann::json& state);
 
 private:
     double nextWriteTime() const { return (writeIndex_ + 1) * writeInterval_; }

@@ -22,7 +22,8 @@ ParamSpec Probes::parameters() {
 Probes::Probes(const algorithm::FunctionContext& context, const Dict& dict)
     : sampler_(context.mesh, context.fields, dict.get<std::vector<std::string>>("fields"), readPoints(dict, "points"),
                dict),
-      file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")) {}
+      file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")),
+      resumeAfter_(context.resumeAfter) {}
 
 void Probes::execute(double time, bool) {
     if (!history_) {  // opened on first use, so that `numels check` writes nothing
@@ -30,7 +31,7 @@ void Probes::execute(double time, bool) {
         const auto names = sampler_.columns();
         for (std::size_t i = 0; i < sampler_.points().size(); ++i)
             for (const auto& n : names) columns.push_back(n + "@" + std::to_string(i));
-        history_ = std::make_unique<io::CsvHistory>(file_, columns);
+        history_ = std::make_unique<io::CsvHistory>(file_, columns, resumeAfter_);
     }
     std::vector<double> row{time};
     for (const auto& values : sampler_.sample()) row.insert(row.end(), values.begin(), values.end());

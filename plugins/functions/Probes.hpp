@@ -6,6 +6,8 @@
 #include "algorithm/FunctionObject.hpp"
 #include "io/CsvHistory.hpp"
 
+#include <optional>
+
 #include <memory>
 
 namespace numels::functions {
@@ -19,6 +21,7 @@ public:
 private:
     FieldSampler sampler_;
     std::filesystem::path file_;
+    std::optional<double> resumeAfter_;
     std::unique_ptr<io::CsvHistory> history_;
 };
 

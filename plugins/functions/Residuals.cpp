@@ -13,7 +13,8 @@ ParamSpec Residuals::parameters() {
 }
 
 Residuals::Residuals(const algorithm::FunctionContext& context, const Dict& dict)
-    : fields_(context.fields), file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")) {
+    : fields_(context.fields), file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")),
+      resumeAfter_(context.resumeAfter) {
     equations_ = dict.has("equations") ? dict.get<std::vector<std::string>>("equations") : fields_.equationNames();
     if (equations_.empty()) dict.fail("this run solves no linear equations, so it has no residuals");
     try {
@@ -28,7 +29,7 @@ void Residuals::execute(double time, bool) {
         std::vector<std::string> columns{"t [s]"};
         for (const auto& e : equations_)
             for (const char* what : {" iterations", " initial residual", " final residual"}) columns.push_back(e + what);
-        history_ = std::make_unique<io::CsvHistory>(file_, columns);
+        history_ = std::make_unique<io::CsvHistory>(file_, columns, resumeAfter_);
     }
     std::vector<double> row{time};
     for (const auto& e : equations_) {

@@ -9,6 +9,8 @@
 #include "algorithm/FunctionObject.hpp"
 #include "io/CsvHistory.hpp"
 
+#include <optional>
+
 #include <memory>
 #include <vector>
 
@@ -24,6 +26,7 @@ private:
     const fields::FieldStore& fields_;
     std::vector<std::string> equations_;
     std::filesystem::path file_;
+    std::optional<double> resumeAfter_;
     std::unique_ptr<io::CsvHistory> history_;
 };
 

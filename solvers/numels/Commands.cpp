@@ -17,7 +17,9 @@ namespace {
 
 constexpr const char* usage =
     "usage:\n"
-    "  numels run CASE [--set KEY=VALUE]...    run a case (VALUE is JSON; KEY like mesh.blocks.0.cells)\n"
+    "  numels run CASE [--set KEY=VALUE]... [--restart]\n"
+    "                                          run a case (VALUE is JSON; KEY like mesh.blocks.0.cells);\n"
+    "                                          --restart continues from CASE/checkpoint\n"
     "  numels check CASE [--set KEY=VALUE]...  read and validate everything, print mesh quality; solve nothing\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
     "Plugins: the built-in folder, then every folder in NUMELS_PLUGIN_PATH (colon-separated),\n"
@@ -32,6 +34,8 @@ CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std
             a.overrides.push_back(args[++i]);
         } else if (s.rfind("--set=", 0) == 0) {
             a.overrides.push_back(s.substr(6));
+        } else if (s == "--restart" && command == "run") {
+            a.restart = true;
         } else if (s.rfind("--", 0) == 0) {
             throw InputError("unknown option " + s + " for " + command + "\n" + usage);
         } else if (a.casePath.empty()) {

@@ -1,9 +1,8 @@
 #include "RunCommand.hpp"
 
 #include "InputError.hpp"
-#include "algorithm/AlphaTransport.hpp"
-#include "algorithm/IncompressibleFlow.hpp"
 #include "algorithm/Case.hpp"
+#include "algorithm/TimeLoop.hpp"
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
 
@@ -12,17 +11,6 @@
 namespace numels::cli {
 
 namespace {
-
-// The solver mode a case asks for (physics.model).
-std::string modelOf(const algorithm::Case& c) {
-    const Dict physics = c.dict().sub("physics");
-    if (!physics.has("model"))
-        physics.fail("missing required key \"model\" (what is solved)\n  valid models: alphaTransport, incompressible");
-    const std::string model = physics.get<std::string>("model");
-    if (model != "alphaTransport" && model != "incompressible")
-        physics.sub("model").fail("unknown model \"" + model + "\"\n  valid models: alphaTransport, incompressible");
-    return model;
-}
 
 std::unique_ptr<mesh::PolyMesh> checkedMesh(const algorithm::Case& c, bool print) {
     auto mesh = c.buildMesh();
@@ -43,10 +31,7 @@ int checkCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     const auto mesh = checkedMesh(c, true);
     io::Log log;
     log.setQuiet(true);
-    if (modelOf(c) == "incompressible")
-        algorithm::IncompressibleFlow solver(c, *mesh, c.dir() / "output", log);
-    else
-        algorithm::AlphaTransport solver(c, *mesh, c.dir() / "output", log);
+    const algorithm::TimeLoop loop(c, *mesh, c.dir() / "output", log);
     std::cout << "Case OK: every name and key checked; nothing solved.\n";
     return 0;
 }
@@ -55,12 +40,12 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     const algorithm::Case c(args.casePath, args.overrides, loader);
     const auto mesh = checkedMesh(c, false);
     io::Log log;
-    if (modelOf(c) == "incompressible") {
-        algorithm::IncompressibleFlow solver(c, *mesh, c.dir() / "output", log);
-        solver.run();
-    } else {
-        algorithm::AlphaTransport solver(c, *mesh, c.dir() / "output", log);
-        solver.run();
+    algorithm::TimeLoop loop(c, *mesh, c.dir() / "output", log, args.restart);
+    try {
+        loop.run();
+    } catch (const std::exception& e) {
+        log.record(std::string("numels: ") + e.what());
+        throw;
     }
     return 0;
 }

@@ -11,6 +11,7 @@ namespace numels::cli {
 struct CaseArguments {
     std::filesystem::path casePath;
     std::vector<std::string> overrides;
+    bool restart = false;  ///< run: continue from CASE/checkpoint
 };
 
 int checkCommand(const CaseArguments& args, registry::PluginLoader& loader);

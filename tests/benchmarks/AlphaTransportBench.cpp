@@ -30,14 +30,14 @@ int main(int argc, char** argv) {
                                   "initial.alpha.samples=1"});
         long iterations = 0;
         const auto t0 = std::chrono::steady_clock::now();
-        while (r.solver->step()) iterations += r.solver->lastIterations();
+        while (r.loop->step()) iterations += r.solver->lastIterations();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const auto& t = r.solver->timing();
+        const auto stage = [&](const char* s) { return verification::stageSeconds(*r.loop, s); };
         const double cells = static_cast<double>(r.mesh->nCells());
-        const double perCellStep = 1e6 / (cells * static_cast<double>(t.steps));
+        const double perCellStep = 1e6 / (cells * static_cast<double>(r.loop->steps()));
         std::printf("| %d^2 | %.0f | %.3f | %.3f | %.3f | %.3f | %.1f |\n", n, cells, wall * perCellStep,
-                    t.interpolation * perCellStep, t.update * perCellStep, t.flux * perCellStep,
-                    static_cast<double>(iterations) / static_cast<double>(t.steps));
+                    stage("interpolation") * perCellStep, stage("update") * perCellStep, stage("flux") * perCellStep,
+                    static_cast<double>(iterations) / static_cast<double>(r.loop->steps()));
         std::fflush(stdout);
     }
     return 0;

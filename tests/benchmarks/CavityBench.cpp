@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     const int steps = argc > 1 ? std::stoi(argv[1]) : 20;
     std::printf("cavity, Re = 100, CrankNicolson, Gamma, %d steps at Co = 0.5 (fixed deltaT), 2 outer correctors\n\n",
                 steps);
-    std::printf("| grid | p solver | us/cell/step | momentum | pressure | correction | output |\n"
+    std::printf("| grid | p solver | us/cell/step | momentum | pressure | other | output |\n"
                 "|---|---|---|---|---|---|---|\n");
     for (int n : {128, 256}) {
         for (const std::string pSolver : {"cholmod", "pcg"}) {
@@ -32,13 +32,14 @@ int main(int argc, char** argv) {
                                                "time.writeInterval=" + verification::exactNumber(5 * dt),
                                                "solvers.steadyTolerance=0"});
             const auto t0 = std::chrono::steady_clock::now();
-            r.solver->run();
+            r.loop->run();
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            const auto& t = r.solver->timing();
-            const double perCellStep = 1e6 / (static_cast<double>(r.mesh->nCells()) * static_cast<double>(t.steps));
+            const auto stage = [&](const char* s) { return verification::stageSeconds(*r.loop, s); };
+            const double perCellStep = 1e6 / (static_cast<double>(r.mesh->nCells()) * static_cast<double>(r.loop->steps()));
+            const double rest = stage("total") - stage("momentum") - stage("pressure") - stage("output");
             std::printf("| %d^2 | %s | %.2f | %.2f | %.2f | %.2f | %.2f |\n", n, pSolver.c_str(), wall * perCellStep,
-                        t.momentum * perCellStep, t.pressure * perCellStep, t.correction * perCellStep,
-                        t.output * perCellStep);
+                        stage("momentum") * perCellStep, stage("pressure") * perCellStep, rest * perCellStep,
+                        stage("output") * perCellStep);
             std::fflush(stdout);
         }
     }

@@ -45,7 +45,10 @@ numels_error_test(badOverridePath "--set tiem.endTime: no key \"tiem\" in case.j
 numels_error_test(unknownModel "unknown model \"incompresible\"" check ${base} --set physics.model=incompresible)
 numels_error_test(unknownFamily "unknown family \"convecton\"; did you mean \"convection\"" list convecton)
 numels_error_test(unknownCommand "unknown command \"rnu\"" rnu ${base})
-numels_error_test(unknownOption "unknown option --restart" run ${base} --restart)
+numels_error_test(unknownOption "unknown option --restart for check" check ${base} --restart)
+numels_error_test(restartWithoutCheckpoint "checkpoint/state.bin: no checkpoint to restart from" run ${base} --restart)
+numels_error_test(misspeltModel "unknown model \"incompressibel\"; did you mean \"incompressible\""
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity --set physics.model=incompressibel)
 numels_error_test(misspeltPressureSolver "unknown linearSolver \"chlomod\"; did you mean \"cholmod\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set solvers.p.type=chlomod)
 numels_error_test(misspeltPreconditioner "did you mean \"DIC\""

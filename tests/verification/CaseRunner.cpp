@@ -32,30 +32,40 @@ registry::PluginLoader& plugins() {
     return loader;
 }
 
-AlphaRun::AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides) {
+AlphaRun::AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides,
+                 std::filesystem::path dir, bool restart) {
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
-    const auto out = std::filesystem::temp_directory_path() / ("numels-verify-" + caseName);
-    solver = std::make_unique<algorithm::AlphaTransport>(*theCase, *mesh, out, log);
+    outputDir = dir.empty() ? std::filesystem::temp_directory_path() / ("numels-verify-" + caseName) / "output" : dir;
+    loop = std::make_unique<algorithm::TimeLoop>(*theCase, *mesh, outputDir, log, restart);
+    solver = &dynamic_cast<algorithm::AlphaTransport&>(loop->mode());
 }
 
 void AlphaRun::run() {
-    while (solver->step()) {
+    while (loop->step()) {
     }
 }
 
-FlowRun::FlowRun(const std::string& caseName, const std::vector<std::string>& overrides) {
+FlowRun::FlowRun(const std::string& caseName, const std::vector<std::string>& overrides,
+                 std::filesystem::path dir, bool restart) {
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
-    const auto out = std::filesystem::temp_directory_path() / ("numels-verify-" + caseName);
-    solver = std::make_unique<algorithm::IncompressibleFlow>(*theCase, *mesh, out, log);
+    outputDir = dir.empty() ? std::filesystem::temp_directory_path() / ("numels-verify-" + caseName) / "output" : dir;
+    loop = std::make_unique<algorithm::TimeLoop>(*theCase, *mesh, outputDir, log, restart);
+    solver = &dynamic_cast<algorithm::IncompressibleFlow&>(loop->mode());
 }
 
 void FlowRun::run() {
-    while (solver->step()) {
+    while (loop->step()) {
     }
+}
+
+double stageSeconds(const algorithm::TimeLoop& loop, const std::string& stage) {
+    for (const auto& s : loop.stageTimes())
+        if (s.stage == stage) return s.seconds;
+    return 0.0;
 }
 
 std::vector<double> sampleComponent(const fields::CellField<Vec3>& U, int k, const std::vector<Vec3>& points) {

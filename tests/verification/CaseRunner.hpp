@@ -4,6 +4,7 @@
 #include "algorithm/AlphaTransport.hpp"
 #include "algorithm/IncompressibleFlow.hpp"
 #include "algorithm/Case.hpp"
+#include "algorithm/TimeLoop.hpp"
 #include "io/Log.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "registry/PluginLoader.hpp"
@@ -27,27 +28,38 @@ registry::PluginLoader& plugins();
 
 /// A case set up and ready to step: case, mesh and solver.
 struct AlphaRun {
-    AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides);
+    /// Output in `outputDir` (default: a temporary folder named by the case);
+    /// `restart` continues from the checkpoint beside it.
+    AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides,
+             std::filesystem::path outputDir = {}, bool restart = false);
     /// Step to endTime without writing fields.
     void run();
 
     std::unique_ptr<algorithm::Case> theCase;
     std::unique_ptr<mesh::PolyMesh> mesh;
     io::Log log;
-    std::unique_ptr<algorithm::AlphaTransport> solver;
+    std::filesystem::path outputDir;
+    std::unique_ptr<algorithm::TimeLoop> loop;
+    algorithm::AlphaTransport* solver = nullptr;  ///< the loop's mode
 };
 
 /// An incompressible-flow case set up and ready to step.
 struct FlowRun {
-    FlowRun(const std::string& caseName, const std::vector<std::string>& overrides);
+    FlowRun(const std::string& caseName, const std::vector<std::string>& overrides,
+            std::filesystem::path outputDir = {}, bool restart = false);
     /// Step to endTime (or to a steady state) without writing fields.
     void run();
 
     std::unique_ptr<algorithm::Case> theCase;
     std::unique_ptr<mesh::PolyMesh> mesh;
     io::Log log;
-    std::unique_ptr<algorithm::IncompressibleFlow> solver;
+    std::filesystem::path outputDir;
+    std::unique_ptr<algorithm::TimeLoop> loop;
+    algorithm::IncompressibleFlow* solver = nullptr;  ///< the loop's mode
 };
+
+/// The wall time of one stage of a run ("momentum", "output", "total", ...); 0 if absent.
+double stageSeconds(const algorithm::TimeLoop& loop, const std::string& stage);
 
 /// Component k of a vector field at points: the containing cell's value
 /// corrected with its Gauss gradient (second order).

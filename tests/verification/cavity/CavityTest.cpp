@@ -35,7 +35,7 @@ TEST(DistortedCavity, GhiaErrorWithinOneAndAHalfTimesTheOrthogonalMesh) {
 TEST(Cavity, GhiaRe100On64CellsWithinOnePercentRms) {
     FlowRun r("cavity", {"mesh.blocks.0.cells=[64,64,1]", "physics.phase1.nu=0.01"});
     double worstContinuity = 0;
-    while (r.solver->step()) worstContinuity = std::max(worstContinuity, r.solver->continuityError());
+    while (r.loop->step()) worstContinuity = std::max(worstContinuity, r.solver->continuityError());
     ASSERT_TRUE(r.solver->steady());
 
     const GhiaErrors e = ghiaErrors(r, 100);

@@ -12,11 +12,10 @@ namespace numels::verification {
 namespace {
 
 TEST(RunOutput, EndTimeBetweenWriteTimesGetsItsOwnFile) {
-    const auto dir = std::filesystem::temp_directory_path() / "numels-verify-taylorGreen";
-    std::filesystem::remove_all(dir);
     FlowRun r("taylorGreen", {"mesh.blocks.0.cells=[8,8,1]", "time.endTime=0.3", "time.writeInterval=0.25",
                               "output.functions=[]"});
-    r.solver->run();
+    const auto dir = r.outputDir;
+    r.loop->run();
     for (const char* f : {"vtk/case_000000.vtu", "vtk/case_000001.vtu", "vtk/case_000002.vtu"})
         EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
     EXPECT_FALSE(std::filesystem::exists(dir / "vtk/case_000003.vtu"));

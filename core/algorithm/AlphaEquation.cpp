@@ -1,0 +1,129 @@
+#include "algorithm/AlphaEquation.hpp"
+
+#include "fvm/FluxSums.hpp"
+#include "fvm/GaussGradient.hpp"
+#include "mesh/PolyMesh.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace numels::algorithm {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
+ParamSpec AlphaEquation::parameters() {
+    ParamSpec s;
+    s.optional("tolerance", ParamType::number, 1e-6, "",
+               "implicit iterations stop when sum|residual| / sum(V/dt) falls below this")
+        .optional("maxIterations", ParamType::integer, 50, "", "implicit iterations per step at most")
+        .optional("sweeps", ParamType::integer, 2, "", "symmetric Gauss-Seidel sweeps per iteration")
+        .optional("weightUpdates", ParamType::integer, 50, "",
+                  "iterations that re-evaluate the scheme's weights; later ones keep them fixed");
+    return s;
+}
+
+AlphaEquation::AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<fvm::FaceInterpolation> scheme,
+                             double theta, const Dict& settings)
+    : alpha_(alpha), mesh_(alpha.mesh()), scheme_(std::move(scheme)), theta_(theta) {
+    tolerance_ = settings.get<double>("tolerance");
+    maxIterations_ = settings.get<int>("maxIterations");
+    sweeps_ = settings.get<int>("sweeps");
+    weightUpdates_ = settings.get<int>("weightUpdates");
+    if (weightUpdates_ < 1) settings.fail("expected at least 1 weight update", "weightUpdates");
+    if (maxIterations_ < 1) settings.fail("expected at least 1 iteration", "maxIterations");
+
+    const Index nF = mesh_.nFaces(), nB = nF - mesh_.nInternalFaces(), nC = mesh_.nCells();
+    for (auto* v : {&alphaOld_, &divOld_, &divNew_, &residualCells_, &delta_, &alphaIter_, &div_}) v->assign(nC, 0.0);
+    for (auto* v : {&faceFluxOld_, &alphaFlux_}) v->assign(nF, 0.0);
+    for (auto* v : {&inflowOld_, &inflow_, &boundary_}) v->assign(nB, 0.0);
+    beta_.assign(mesh_.nInternalFaces(), 0.0);
+    grad_.assign(nC, Vec3::Zero());
+    jacobian_.setPattern(mesh_);
+}
+
+void AlphaEquation::boundaryInflow(std::span<double> inflow) const {
+    for (Index f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f)
+        inflow[f - mesh_.nInternalFaces()] = alpha_.boundaryFaceValue(f);
+}
+
+void AlphaEquation::faceWeights(std::span<const double> phi, std::span<const double> flux,
+                                std::span<const double> inflow, double deltaT) {
+    const auto t0 = Clock::now();
+    // Boundary values for the gradient: the inflow value where flow enters, the cell value elsewhere.
+    const Index nInternal = mesh_.nInternalFaces();
+    for (Index f = nInternal; f < mesh_.nFaces(); ++f)
+        boundary_[f - nInternal] = flux[f] < 0 ? inflow[f - nInternal] : phi[mesh_.owner()[f]];
+    fvm::gaussGradient(mesh_, phi, boundary_, grad_);
+    scheme_->weights({mesh_, phi, grad_, flux, deltaT}, beta_);
+    interpolationSeconds_ += seconds(t0, Clock::now());
+}
+
+void AlphaEquation::beginStep(std::span<const double> fluxOld, double deltaT) {
+    std::copy(alpha_.values().begin(), alpha_.values().end(), alphaOld_.begin());
+    boundaryInflow(inflowOld_);
+    if (theta_ >= 1.0) {
+        std::fill(faceFluxOld_.begin(), faceFluxOld_.end(), 0.0);
+        std::fill(divOld_.begin(), divOld_.end(), 0.0);
+        return;
+    }
+    faceWeights(alphaOld_, fluxOld, inflowOld_, deltaT);
+    const auto t0 = Clock::now();
+    fvm::convectiveFaceFlux(mesh_, fluxOld, alphaOld_, beta_, inflowOld_, faceFluxOld_);
+    fvm::netOutflow(mesh_, faceFluxOld_, divOld_);
+    updateSeconds_ += seconds(t0, Clock::now());
+}
+
+void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
+    const auto& V = mesh_.geometry().V;
+    const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
+    boundaryInflow(inflow_);
+    iterations_ = 0;
+    residual_ = 0;
+    alphaIter_ = alphaOld_;
+    if (theta_ > 0.0) {
+        double scale = 0;
+        for (Index c = 0; c < nC; ++c) scale += V[c] / deltaT;
+        for (int k = 0;; ++k) {
+            // The first iterations follow the weights; then they are frozen, so the
+            // last iterations converge on a linear problem (the NVD switches
+            // would otherwise keep the residual from falling).
+            if (k < weightUpdates_) faceWeights(alphaIter_, fluxNew, inflow_, deltaT);
+            const auto t1 = Clock::now();
+            fvm::convectiveDivergence(mesh_, fluxNew, alphaIter_, beta_, inflow_, divNew_);
+            double sum = 0;
+            for (Index c = 0; c < nC; ++c) {
+                residualCells_[c] = -(V[c] * (alphaIter_[c] - alphaOld_[c]) / deltaT + theta_ * divNew_[c] +
+                                      (1.0 - theta_) * divOld_[c]);
+                sum += std::abs(residualCells_[c]);
+            }
+            residual_ = sum / scale;
+            if (residual_ < tolerance_ || k == maxIterations_) {
+                updateSeconds_ += seconds(t1, Clock::now());
+                break;
+            }
+            // Newton-like correction with the weights of this iterate frozen.
+            jacobian_.build(mesh_, fluxNew, beta_, deltaT, theta_);
+            std::fill(delta_.begin(), delta_.end(), 0.0);
+            jacobian_.sweep(residualCells_, delta_, sweeps_);
+            for (Index c = 0; c < nC; ++c) alphaIter_[c] += delta_[c];
+            ++iterations_;
+            updateSeconds_ += seconds(t1, Clock::now());
+        }
+    }
+
+    // The update in flux form with the face flux of alpha: conservative
+    // whatever the iterations reached.
+    const auto t2 = Clock::now();
+    if (theta_ > 0.0) fvm::convectiveFaceFlux(mesh_, fluxNew, alphaIter_, beta_, inflow_, alphaFlux_);
+    else std::fill(alphaFlux_.begin(), alphaFlux_.end(), 0.0);
+    for (Index f = 0; f < nF; ++f) alphaFlux_[f] = theta_ * alphaFlux_[f] + (1.0 - theta_) * faceFluxOld_[f];
+    fvm::netOutflow(mesh_, alphaFlux_, div_);
+    for (Index c = 0; c < nC; ++c) alpha_[c] = alphaOld_[c] - deltaT / V[c] * div_[c];
+    alpha_.correctBoundary();
+    updateSeconds_ += seconds(t2, Clock::now());
+}
+
+}  // namespace numels::algorithm

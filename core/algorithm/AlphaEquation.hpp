@@ -1,0 +1,70 @@
+#pragma once
+// The volume-fraction equation (REFERENCE.md eq. 1): alpha carried by a face
+// flux F relative to the grid,
+//     d/dt int alpha dV + sum_f F_f alpha_f = 0,
+// alpha_f from a vof scheme (CICSAM, HRIC) or a bounded convection scheme,
+// the theta-method in time (forwardEuler theta = 0, Euler 1, CrankNicolson 1/2):
+//     V (alpha' - alpha) / dt + theta D(alpha', F') + (1 - theta) D(alpha, F) = 0.
+// The implicit part is iterated: each iteration re-evaluates the scheme's
+// weights and corrects alpha with the frozen-weight Jacobian (symmetric
+// Gauss-Seidel sweeps). The step ends in flux form with the face flux of
+// alpha, theta F' alpha_f' + (1 - theta) F alpha_f, which is the equation's
+// output besides alpha: a two-phase momentum equation builds its mass flux
+// from it, so alpha is conserved to round-off however far the iterations went.
+//   "solvers": {"alpha": {"tolerance": 1e-6, "maxIterations": 50, "sweeps": 2}}
+#include "Export.hpp"
+#include "dictionary/ParamSpec.hpp"
+#include "fields/CellField.hpp"
+#include "fvm/ConvectionKernels.hpp"
+#include "fvm/FaceInterpolation.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace numels::algorithm {
+
+class NUMELS_API AlphaEquation {
+public:
+    /// `settings` is the validated solvers.alpha section (parameters()).
+    AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<fvm::FaceInterpolation> scheme, double theta,
+                  const Dict& settings);
+    static ParamSpec parameters();
+
+    /// The explicit half with the flux and boundary values of t^n: call before
+    /// the boundary conditions move to t + dt.
+    void beginStep(std::span<const double> fluxOld, double deltaT);
+    /// alpha at t + dt with the new flux (boundary conditions already at t + dt).
+    void solve(std::span<const double> fluxNew, double deltaT);
+
+    /// The face flux of alpha of the last step [m3/s].
+    std::span<const double> alphaFlux() const { return alphaFlux_; }
+    int iterations() const { return iterations_; }
+    double residual() const { return residual_; }
+    double theta() const { return theta_; }
+
+    /// Wall time of the gradients and the scheme's weights, and of the rest [s].
+    double interpolationSeconds() const { return interpolationSeconds_; }
+    double updateSeconds() const { return updateSeconds_; }
+
+private:
+    void faceWeights(std::span<const double> phi, std::span<const double> flux, std::span<const double> inflow,
+                     double deltaT);
+    void boundaryInflow(std::span<double> inflow) const;
+
+    fields::CellField<double>& alpha_;
+    const mesh::PolyMesh& mesh_;
+    std::unique_ptr<fvm::FaceInterpolation> scheme_;
+    double theta_, tolerance_;
+    int maxIterations_, sweeps_, weightUpdates_;
+
+    // Work arrays, sized once.
+    std::vector<double> alphaOld_, faceFluxOld_, divOld_, divNew_, residualCells_, delta_, alphaIter_, beta_;
+    std::vector<double> inflowOld_, inflow_, boundary_, alphaFlux_, div_;
+    std::vector<Vec3> grad_;
+    fvm::ConvectionOperator jacobian_;
+    int iterations_ = 0;
+    double residual_ = 0;
+    double interpolationSeconds_ = 0, updateSeconds_ = 0;
+};
+
+}  // namespace numels::algorithm

@@ -1,0 +1,34 @@
+#include "algorithm/OuterCorrectors.hpp"
+
+#include "dictionary/Dict.hpp"
+
+namespace numels::algorithm {
+
+OuterCorrectors::OuterCorrectors(int maxPasses, double tolerance) : maxPasses_(maxPasses), tolerance_(tolerance) {}
+
+void OuterCorrectors::declare(ParamSpec& solvers, int passes) {
+    solvers
+        .optional("nOuterCorrectors", ParamType::integer, passes, "",
+                  "passes of the step's coupled stages (predictor and projection) at most")
+        .optional("outerTolerance", ParamType::number, 0.0, "",
+                  "stop the passes early when the step's outer residual falls below this (0: run them all)");
+}
+
+OuterCorrectors OuterCorrectors::fromSolvers(const Dict& solvers) {
+    const int n = solvers.get<int>("nOuterCorrectors");
+    const double tol = solvers.get<double>("outerTolerance");
+    if (n < 1) solvers.fail("expected at least 1", "nOuterCorrectors");
+    if (!(tol >= 0)) solvers.fail("expected 0 or more", "outerTolerance");
+    return OuterCorrectors(n, tol);
+}
+
+bool OuterCorrectors::again(double measure) {
+    ++pass_;
+    lastMeasure_ = measure;
+    if (pass_ >= maxPasses_) return false;
+    // The first pass has nothing to compare with: its measure is the change
+    // from the old time level, never a convergence.
+    return !(pass_ > 1 && tolerance_ > 0 && measure < tolerance_);
+}
+
+}  // namespace numels::algorithm

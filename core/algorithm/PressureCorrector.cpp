@@ -1,0 +1,76 @@
+#include "algorithm/PressureCorrector.hpp"
+
+#include "fvm/FluxSums.hpp"
+#include "mesh/PolyMesh.hpp"
+
+#include <algorithm>
+
+namespace numels::algorithm {
+
+PressureCorrector::PressureCorrector(fields::CellField<double>& p, const fvm::GradientScheme& gradient,
+                                     const fvm::Laplacian& laplacian, std::unique_ptr<linear::LinearSolver> solver,
+                                     int nNonOrthogonalCorrectors, Index pRefCell, double pRefValue)
+    : p_(p), mesh_(p.mesh()), gradient_(gradient), laplacian_(laplacian), solver_(std::move(solver)),
+      nNonOrth_(nNonOrthogonalCorrectors), pRefCell_(pRefCell), pRefValue_(pRefValue) {
+    for (Index q = 0; q < static_cast<Index>(mesh_.patches().size()); ++q)
+        if (p_.boundary(q).fixesValue() && mesh_.patches()[q].size > 0) pressureFixed_ = true;
+    const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
+    A_.build(mesh_);
+    eq_.resize(nC, mesh_.nInternalFaces());
+    div_.assign(nC, 0.0);
+    x_.assign(nC, 0.0);
+    fluxHat_.assign(nF, 0.0);
+    lapFlux_.assign(nF, 0.0);
+    gradP_.assign(nC, Vec3::Zero());
+}
+
+void PressureCorrector::pressureAcceleration(double inverseRho, std::span<Vec3> acceleration) {
+    gradient_.gradientOf(p_, acceleration);
+    for (auto& a : acceleration) a *= -inverseRho;
+}
+
+void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
+                                std::span<const double> faceCoefficient, double inverseRho, double deltaT,
+                                std::span<double> flux) {
+    const auto& g = mesh_.geometry();
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const Index nC = mesh_.nCells(), nInternal = mesh_.nInternalFaces(), nF = mesh_.nFaces();
+
+    // u^ = u* - dt a_p, on the boundary through U's conditions.
+    for (Index c = 0; c < nC; ++c) U[c] -= deltaT * acceleration[c];
+    U.correctBoundary();
+    for (Index f = 0; f < nInternal; ++f)
+        fluxHat_[f] = (g.w[f] * U[own[f]] + (1.0 - g.w[f]) * U[nei[f]]).dot(g.Sf[f]);
+    for (Index f = nInternal; f < nF; ++f) fluxHat_[f] = U.boundaryFaceValue(f).dot(g.Sf[f]);
+    fvm::netOutflow(mesh_, fluxHat_, div_);
+
+    // -div(k grad p) = -div F^, with the deferred non-orthogonal correction.
+    gradient_.gradientOf(p_, gradP_);
+    for (int corr = 0; corr <= nNonOrth_; ++corr) {
+        eq_.setZero();
+        laplacian_.assemble(faceCoefficient, p_, gradP_, eq_);
+        for (Index c = 0; c < nC; ++c) eq_.source[c] -= div_[c];
+        if (!pressureFixed_) {
+            // OpenFOAM's setReference: the matrix of a closed domain is singular.
+            eq_.source[pRefCell_] += eq_.diag[pRefCell_] * pRefValue_;
+            eq_.diag[pRefCell_] += eq_.diag[pRefCell_];
+        }
+        A_.fill(eq_);
+        std::copy(p_.values().begin(), p_.values().end(), x_.begin());
+        stats_ = solver_->solve(A_, eq_.source, x_);
+        std::copy(x_.begin(), x_.end(), p_.values().begin());
+        p_.correctBoundary();
+        if (corr < nNonOrth_) gradient_.gradientOf(p_, gradP_);
+    }
+    // The flux the pressure equation made divergence-free: same coefficients and correction.
+    laplacian_.faceFlux(faceCoefficient, p_, gradP_, lapFlux_);
+    for (Index f = 0; f < nF; ++f) flux[f] = fluxHat_[f] - lapFlux_[f];
+
+    // u = u^ - dt/rho grad(p).
+    gradient_.gradientOf(p_, gradP_);
+    for (Index c = 0; c < nC; ++c) U[c] -= deltaT * inverseRho * gradP_[c];
+    U.correctBoundary();
+}
+
+}  // namespace numels::algorithm

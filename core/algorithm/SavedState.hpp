@@ -1,0 +1,49 @@
+#pragma once
+// The state a time step changes, as named arrays: every field, the face
+// flux, the old-time levels a mode carries from one step to the next. Each
+// part of a solver mode adds its arrays once, by name; then
+//   capture()  copies them aside (the start of a step),
+//   restore()  puts them back (a step that failed, an outer-corrector reset),
+//   write/read make a checkpoint of them (Checkpoint.hpp).
+// The arrays stay owned by their parts; this object only keeps views and the
+// copies, sized once, so capturing a step allocates nothing.
+#include "Export.hpp"
+#include "Types.hpp"
+
+#include <iosfwd>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace numels::algorithm {
+
+class NUMELS_API SavedState {
+public:
+    /// A view of `values` under `name` (unique); the array must outlive this object
+    /// and keep its size.
+    void add(std::string name, std::span<double> values);
+    void add(std::string name, std::span<Vec3> values);
+
+    /// Copies every array aside.
+    void capture();
+    /// Puts the last captured copy back.
+    void restore();
+
+    /// Name, length and raw values of every array, in the order added.
+    void write(std::ostream& out) const;
+    /// Reads what write() wrote into the arrays; the names and lengths must match
+    /// (`source` names the file in the error).
+    void read(std::istream& in, const std::string& source);
+
+    std::vector<std::string> names() const;
+
+private:
+    struct Entry {
+        std::string name;
+        std::span<double> values;
+        std::vector<double> copy;
+    };
+    std::vector<Entry> entries_;
+};
+
+}  // namespace numels::algorithm

@@ -1,0 +1,157 @@
+#include "algorithm/TimeLoop.hpp"
+
+#include "InputError.hpp"
+#include "algorithm/Checkpoint.hpp"
+#include "mesh/PolyMesh.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace numels::algorithm {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
+TimeLoop::TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::path outputDir, io::Log& log,
+                   bool restart, std::optional<std::filesystem::path> checkpointDir)
+    : case_(c), mesh_(mesh), log_(log), time_(c.section("time")),
+      mode_(makeSolverMode({c, mesh, time_, store_, state_})),
+      output_(c.section("output"), mesh, outputDir, mode_->writableFields()), outer_(mode_->outerCorrectors()),
+      checkpointDir_(checkpointDir ? *checkpointDir : outputDir.parent_path() / "checkpoint"), restart_(restart) {
+    std::optional<double> resumeAfter;
+    if (restart) {
+        const auto header = readCheckpoint(checkpointDir_, c.section("physics").get<std::string>("model"),
+                                           mesh.nCells(), mesh.nFaces(), state_);
+        time_.restore(header.time);
+        output_.restore(header.output);
+        mode_->stateRestored(time_.time());
+        resumeAfter = time_.time();
+    }
+    output_.makeFunctions(store_, resumeAfter);
+}
+
+// One step t -> t + dt, in the order of DESIGN.md §1.
+bool TimeLoop::step() {
+    if (!time_.running() || mode_->steady()) return false;
+    const auto start = Clock::now();
+    // 1. The time step, from the Courant number of the current flux.
+    time_.chooseDeltaT(mode_->courant(time_.deltaT()));
+    const double t = time_.time(), dt = time_.deltaT();
+    courant_ = mode_->courant(dt);
+    state_.capture();  // the last good state, and what an outer-corrector reset returns to
+    try {
+        // 2. Old-time levels and explicit halves from t; boundary values to t + dt.
+        mode_->beginStep(t, dt);
+        // 3. The coupled stages, as often as the outer-corrector controller asks:
+        //    a moving grid is placed at the predicted pose here, before the flow;
+        //    the flow: momentum predictor and pressure corrector;
+        //    bodies integrate their loads and solve their 6-DoF equations here, after it.
+        outer_.begin();
+        for (int pass = 0; outer_.again(mode_->flowPass(pass)); ++pass) {
+        }
+        // 4. The volume fraction on the final grid with the final flux.
+        mode_->transport(t, dt);
+        // 5. Non-finite values stop the run; the step's diagnostics.
+        mode_->finishStep(dt);
+    } catch (const RunError& e) {  // from a stage or a linear solver meeting non-finite values
+        stopWithLastGood(e.what());
+    }
+    time_.advance();
+    ++steps_;
+    stepSeconds_ += seconds(start, Clock::now());
+    return true;
+}
+
+void TimeLoop::stopWithLastGood(const std::string& what) {
+    char when[128];
+    std::snprintf(when, sizeof(when), "step %ld (t = %.6g s, dt = %.3g s, Co = %.3g)", time_.step() + 1,
+                  time_.time() + time_.deltaT(), time_.deltaT(), courant_);
+    state_.restore();  // back to the start of the step, the last state with finite values
+    mode_->stateRestored(time_.time());
+    const auto file = output_.writeLastGood(time_.time(), mode_->fieldArrays(output_.fields()));
+    char good[64];
+    std::snprintf(good, sizeof(good), "%.6g", time_.time());
+    const std::string message = std::string(when) + ": " + what + "; the last good state (t = " + good +
+                                " s) is written to " + file.string();
+    log_.record("run stopped: " + message);
+    throw RunError(message);
+}
+
+void TimeLoop::writeFields() { output_.writeFields(time_.time(), mode_->fieldArrays(output_.fields())); }
+
+void TimeLoop::writeCheckpoint() {
+    algorithm::writeCheckpoint(checkpointDir_,
+                               {case_.section("physics").get<std::string>("model"), static_cast<long>(mesh_.nCells()),
+                                static_cast<long>(mesh_.nFaces()), time_.state(), output_.state()},
+                               state_);
+    output_.checkpointWritten();
+}
+
+std::string TimeLoop::progressLine() const {
+    const double wall = output_.wallSeconds() - startWall_;
+    const double done = time_.time() - startTime_;
+    char left[48];
+    // A rate from the first steps misleads (start-up, the first factorisation).
+    if (steps_ < 5 || done <= 0) std::snprintf(left, sizeof(left), "left: estimating");
+    else std::snprintf(left, sizeof(left), "left %.1f s", wall * (time_.endTime() - time_.time()) / done);
+    char line[512];
+    std::snprintf(line, sizeof(line), "step %ld  t = %.6g s  dt = %.3g s  Co = %.3f  %s%s  wall %.1f s  %s",
+                  time_.step(), time_.time(), time_.deltaT(), courant_, mode_->progress().c_str(),
+                  outer_.maxPasses() > 1 ? ("  outer " + std::to_string(outer_.passes())).c_str() : "", wall, left);
+    return line;
+}
+
+void TimeLoop::afterStep() {
+    const auto t0 = Clock::now();
+    std::vector<double> row{time_.time(), time_.deltaT(), courant_};
+    if (outer_.maxPasses() > 1) row.push_back(outer_.passes());
+    for (double v : mode_->historyRow()) row.push_back(v);
+    history_->row(row);
+    const bool last = !time_.running() || mode_->steady();
+    output_.progress(log_, progressLine(), last);
+    const bool writeNow = time_.writeTime() || mode_->steady();
+    if (writeNow) writeFields();
+    output_.executeFunctions(time_.time(), writeNow);
+    if (writeNow || last || output_.checkpointDue(time_.step())) writeCheckpoint();
+    outputSeconds_ += seconds(t0, Clock::now());
+}
+
+void TimeLoop::run() {
+    output_.open(log_, restart_, checkpointDir_);
+    for (const auto& line : case_.dict().notes().lines) log_.info("default: " + line);
+    std::vector<std::string> columns{"t [s]", "deltaT [s]", "Courant"};
+    if (outer_.maxPasses() > 1) columns.push_back("outer passes");
+    for (const auto& c : mode_->historyColumns()) columns.push_back(c);
+    std::optional<double> resumeAfter;
+    if (restart_) resumeAfter = time_.time();
+    history_ = std::make_unique<io::CsvHistory>(output_.dir() / "history" / (mode_->historyName() + ".csv"), columns,
+                                                resumeAfter);
+    log_.info(mode_->summary());
+    startTime_ = time_.time();
+    startWall_ = output_.wallSeconds();
+    if (restart_) {
+        char line[128];
+        std::snprintf(line, sizeof(line), "restart from %s at t = %.9g s (step %ld)",
+                      (checkpointDir_ / "state.bin").string().c_str(), time_.time(), time_.step());
+        log_.info(line);
+    } else {
+        const auto t0 = Clock::now();
+        writeFields();
+        output_.executeFunctions(time_.time(), true);
+        outputSeconds_ += seconds(t0, Clock::now());
+    }
+    while (step()) afterStep();
+    if (mode_->steady()) log_.info("steady: the run stops before endTime");
+    log_.info("results in " + output_.dir().string() + " (case.pvd opens in ParaView)");
+}
+
+std::vector<StageTime> TimeLoop::stageTimes() const {
+    std::vector<StageTime> out = mode_->stageTimes();
+    out.push_back({"output", outputSeconds_});
+    out.push_back({"total", stepSeconds_ + outputSeconds_});
+    return out;
+}
+
+}  // namespace numels::algorithm

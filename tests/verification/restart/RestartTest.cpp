@@ -1,0 +1,166 @@
+// `numels run --restart` continues from the checkpoint with the results of a
+// run that was never stopped: the cavity (incompressible, Crank-Nicolson,
+// adjustable deltaT, a residuals function object) and the shear flow (alpha
+// transport with CICSAM, a probe) are run to t = 1 in one go and as a run to
+// t = 0.5 that leaves a stray history row behind (as a kill after the
+// checkpoint would), restarted to t = 1. Histories and final fields must
+// agree to round-off: 1e-12 relative (the arithmetic is the same; only a
+// re-factorised pressure matrix could differ, by round-off).
+#include "CaseRunner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace numels::verification {
+namespace {
+
+using Table = std::vector<std::vector<double>>;
+
+// The rows of a history CSV (header skipped).
+Table readHistory(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    Table rows;
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        std::stringstream s(line);
+        std::string cell;
+        while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+double relativeDifference(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
+
+void expectSameHistory(const std::filesystem::path& a, const std::filesystem::path& b) {
+    SCOPED_TRACE(a.filename().string());
+    const Table x = readHistory(a), y = readHistory(b);
+    ASSERT_FALSE(x.empty());
+    ASSERT_EQ(x.size(), y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        ASSERT_EQ(x[i].size(), y[i].size()) << "row " << i;
+        for (std::size_t j = 0; j < x[i].size(); ++j)
+            // Values below 1e-14 are round-off themselves (residuals of converged solves).
+            if (std::abs(x[i][j]) > 1e-14 || std::abs(y[i][j]) > 1e-14)
+                ASSERT_LT(relativeDifference(x[i][j], y[i][j]), 1e-12) << "row " << i << " column " << j;
+    }
+}
+
+// Leaves what a run killed after its last checkpoint would: a history row
+// beyond the checkpoint's time.
+void addStrayRow(const std::filesystem::path& file) {
+    std::ofstream out(file, std::ios::app);
+    out << "0.6";
+    for (int i = 0; i < 3; ++i) out << ",12345";
+    out << '\n';
+}
+
+std::filesystem::path freshDir(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / ("numels-restart-" + name);
+    std::filesystem::remove_all(dir);
+    return dir / "output";
+}
+
+TEST(Restart, CavityReproducesTheUninterruptedRun) {
+    const std::vector<std::string> set{"mesh.blocks.0.cells=[24,24,1]", "time.endTime=1", "time.writeInterval=0.25",
+                                       "solvers.steadyTolerance=0", "output.functions=[{\"type\":\"residuals\",\"name\":\"residuals\"}]"};
+    const auto whole = freshDir("cavityWhole"), parts = freshDir("cavityParts");
+    FlowRun a("cavity", set, whole);
+    a.loop->run();
+
+    auto first = set;
+    first.push_back("time.endTime=0.5");
+    {
+        FlowRun b("cavity", first, parts);
+        b.loop->run();
+    }
+    addStrayRow(parts / "history" / "solver.csv");
+    addStrayRow(parts / "history" / "residuals.csv");
+    FlowRun c("cavity", set, parts, true);
+    EXPECT_DOUBLE_EQ(c.loop->time().time(), 0.5);
+    c.loop->run();
+
+    expectSameHistory(whole / "history" / "solver.csv", parts / "history" / "solver.csv");
+    expectSameHistory(whole / "history" / "residuals.csv", parts / "history" / "residuals.csv");
+    double worst = 0;
+    for (Index k = 0; k < a.mesh->nCells(); ++k) {
+        worst = std::max(worst, (a.solver->U()[k] - c.solver->U()[k]).norm());
+        worst = std::max(worst, std::abs(a.solver->p()[k] - c.solver->p()[k]));
+    }
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_EQ(a.loop->time().step(), c.loop->time().step());
+    // The restarted run's time series is whole: the writes of both parts, none twice.
+    std::ifstream pvd(parts / "case.pvd");
+    std::stringstream text;
+    text << pvd.rdbuf();
+    for (const char* t : {"timestep=\"0\"", "timestep=\"0.25\"", "timestep=\"0.5\"", "timestep=\"0.75\"", "timestep=\"1\""})
+        EXPECT_NE(text.str().find(t), std::string::npos) << t;
+    EXPECT_TRUE(std::filesystem::exists(parts / "vtk" / "case_000004.vtu"));
+    EXPECT_FALSE(std::filesystem::exists(parts / "vtk" / "case_000005.vtu"));
+}
+
+TEST(Restart, ShearFlowReproducesTheUninterruptedRun) {
+    const std::vector<std::string> set{
+        "mesh.blocks.0.cells=[32,32,1]", "time.endTime=1", "time.writeInterval=0.25",
+        "output.functions=[{\"type\":\"probes\",\"name\":\"probe\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.6,0.005]]}]"};
+    const auto whole = freshDir("shearWhole"), parts = freshDir("shearParts");
+    AlphaRun a("shearFlow", set, whole);
+    a.loop->run();
+
+    auto first = set;
+    first.push_back("time.endTime=0.5");
+    {
+        AlphaRun b("shearFlow", first, parts);
+        b.loop->run();
+    }
+    addStrayRow(parts / "history" / "alpha.csv");
+    AlphaRun c("shearFlow", set, parts, true);
+    c.loop->run();
+
+    expectSameHistory(whole / "history" / "alpha.csv", parts / "history" / "alpha.csv");
+    expectSameHistory(whole / "history" / "probe.csv", parts / "history" / "probe.csv");
+    double worst = 0;
+    for (Index k = 0; k < a.mesh->nCells(); ++k) worst = std::max(worst, std::abs(a.solver->alpha()[k] - c.solver->alpha()[k]));
+    EXPECT_LT(worst, 1e-12);
+    // The initial shape is part of the state (the error measures compare with it).
+    for (Index k = 0; k < a.mesh->nCells(); ++k) ASSERT_EQ(a.solver->initialAlpha()[k], c.solver->initialAlpha()[k]);
+}
+
+TEST(Restart, AFreshRunRemovesTheEarlierRunsFiles) {
+    const auto dir = freshDir("fresh");
+    {
+        AlphaRun a("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=1", "time.writeInterval=0.25"}, dir);
+        a.loop->run();
+    }
+    ASSERT_TRUE(std::filesystem::exists(dir / "vtk" / "case_000004.vtu"));
+    AlphaRun b("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=0.5", "time.writeInterval=0.25"}, dir);
+    b.loop->run();
+    EXPECT_TRUE(std::filesystem::exists(dir / "vtk" / "case_000002.vtu"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "vtk" / "case_000003.vtu"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "vtk" / "case_000004.vtu"));
+    EXPECT_EQ(readHistory(dir / "history" / "alpha.csv").back()[0], 0.5);
+}
+
+TEST(Restart, ACheckpointOfAnotherMeshIsRejected) {
+    const auto dir = freshDir("otherMesh");
+    {
+        AlphaRun a("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=0.25", "time.writeInterval=0.25"}, dir);
+        a.loop->run();
+    }
+    try {
+        AlphaRun b("shearFlow", {"mesh.blocks.0.cells=[8,8,1]", "time.endTime=0.5", "time.writeInterval=0.25"}, dir,
+                   true);
+        FAIL() << "a checkpoint of 256 cells was accepted for 64";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("a checkpoint of a mesh with 256 cells"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace numels::verification
