@@ -31,7 +31,6 @@ ParamSpec Case::sections() {
         .optional("schemes", ParamType::object, "", "time, convection, gradient schemes")
         .optional("solvers", ParamType::object, "", "linear solvers and iterations")
         .required("time", ParamType::object, "", "endTime, deltaT, adjustTimeStep, maxCourant, writeInterval")
-        .optional("bodies", ParamType::objectList, "", "rigid bodies")
         .optional("output", ParamType::object, "", "fields, function objects, progress");
     return s;
 }
@@ -39,6 +38,10 @@ ParamSpec Case::sections() {
 Case::Case(const std::filesystem::path& path, const std::vector<std::string>& overrides, registry::PluginLoader& loader)
     : dir_(caseFolder(path)), dict_(Dict::readFile(caseFile(path))) {
     for (const auto& o : overrides) dict_.applyOverride(o);
+    // `numels check` says every key was checked: a section nothing reads must not pass.
+    if (dict_.has("bodies"))
+        dict_.sub("bodies").fail("no solver mode reads \"bodies\" yet (rigid bodies come with the moving-grid "
+                                 "solver); remove the section");
     dict_.validated(sections(), "case.json");
     if (dict_.has("plugins"))
         for (const auto& lib : dict_.get<std::vector<std::string>>("plugins")) loader.load(lib, dir_);

@@ -2,6 +2,8 @@
 
 #include "dictionary/Suggest.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 namespace numels::algorithm {
@@ -39,10 +41,27 @@ RunOutput::RunOutput(const Dict& section, const mesh::PolyMesh& mesh, std::files
     functionDicts_ = d.list("functions");
 }
 
-void RunOutput::makeFunctions(const fields::FieldStore& store, std::optional<double> resumeAfter) {
+void RunOutput::makeFunctions(const fields::FieldStore& store, const std::vector<std::string>& reserved,
+                              std::optional<double> resumeAfter) {
+    // output/vtk and output/history are the run's own folders.
+    std::vector<std::string> taken{"vtk", "history", "log", "case", "lastGood"};
+    taken.insert(taken.end(), reserved.begin(), reserved.end());
     std::vector<std::string> names;
     for (const Dict& f : functionDicts_) {
         const std::string name = f.has("name") ? f.get<std::string>("name") : "";
+        if (!name.empty()) {
+            const bool plain = std::isalnum(static_cast<unsigned char>(name[0])) &&
+                               std::all_of(name.begin(), name.end(), [](char ch) {
+                                   return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' ||
+                                          ch == '.';
+                               });
+            if (!plain)
+                f.fail("the name \"" + name + "\" names files under output/, so it must be a plain file name: "
+                       "letters, digits, '_', '-', '.', starting with a letter or digit", "name");
+            if (std::find(taken.begin(), taken.end(), name) != taken.end())
+                f.fail("the name \"" + name + "\" is taken by the run's own output (" + dictionary::joinNames(taken) +
+                           "); choose another", "name");
+        }
         if (!name.empty() && std::find(names.begin(), names.end(), name) != names.end())
             f.fail("two function objects are named \"" + name + "\"; names must differ (they name files)", "name");
         names.push_back(name);

@@ -33,8 +33,11 @@ public:
     const std::vector<std::string>& fields() const { return fields_; }
     /// Build output.functions once the run's fields are in the store (this
     /// checks them, so `numels check` catches their errors too); on a restart
-    /// their histories resume after `resumeAfter`.
-    void makeFunctions(const fields::FieldStore& store, std::optional<double> resumeAfter = std::nullopt);
+    /// their histories resume after `resumeAfter`. Their names name files, so
+    /// they must be plain file names, unique, and none of `reserved` (the run's
+    /// own histories).
+    void makeFunctions(const fields::FieldStore& store, const std::vector<std::string>& reserved,
+                       std::optional<double> resumeAfter = std::nullopt);
     /// Run every function object after a step.
     void executeFunctions(double time, bool writeTime);
     /// Create the output folder and open the log; called when the run starts

@@ -2,6 +2,8 @@
 
 #include "InputError.hpp"
 #include "algorithm/Checkpoint.hpp"
+#include "algorithm/StopRequest.hpp"
+#include "linear/LinearSolver.hpp"
 #include "mesh/PolyMesh.hpp"
 
 #include <chrono>
@@ -29,7 +31,7 @@ TimeLoop::TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::p
         mode_->stateRestored(time_.time());
         resumeAfter = time_.time();
     }
-    output_.makeFunctions(store_, resumeAfter);
+    output_.makeFunctions(store_, {mode_->historyName()}, resumeAfter);
 }
 
 // One step t -> t + dt, in the order of DESIGN.md §1.
@@ -103,8 +105,27 @@ std::string TimeLoop::progressLine() const {
     return line;
 }
 
+// A linear solve that stopped at its iteration limit is a warning in the log
+// (terminal and log.txt), with the step and time; after the first 20 they are
+// counted and the count closes the run.
+void TimeLoop::warnUnconverged() {
+    for (const auto& equation : store_.equationNames()) {
+        const linear::SolveStats& s = store_.solveStats(equation);
+        if (s.converged) continue;
+        if (++unconverged_ <= 20) {
+            char line[256];
+            std::snprintf(line, sizeof(line),
+                          "warning: step %ld, t = %.9g s: the %s solve did not converge (%d iterations, residual %.3g)",
+                          time_.step(), time_.time(), equation.c_str(), s.iterations, s.finalResidual);
+            log_.info(line);
+        }
+        if (unconverged_ == 20) log_.info("warning: further unconverged solves are counted, not listed");
+    }
+}
+
 void TimeLoop::afterStep() {
     const auto t0 = Clock::now();
+    warnUnconverged();
     std::vector<double> row{time_.time(), time_.deltaT(), courant_};
     if (outer_.maxPasses() > 1) row.push_back(outer_.passes());
     for (double v : mode_->historyRow()) row.push_back(v);
@@ -142,9 +163,25 @@ void TimeLoop::run() {
         output_.executeFunctions(time_.time(), true);
         outputSeconds_ += seconds(t0, Clock::now());
     }
-    while (step()) afterStep();
+    while (step()) {
+        afterStep();
+        if (stopSignal() && time_.running() && !mode_->steady()) stopOnSignal(stopSignal());
+    }
     if (mode_->steady()) log_.info("steady: the run stops before endTime");
+    if (unconverged_ > 0) log_.info("warning: " + std::to_string(unconverged_) + " linear solves did not converge");
     log_.info("results in " + output_.dir().string() + " (case.pvd opens in ParaView)");
+}
+
+// After a whole step: the fields and a checkpoint of that step, so that
+// --restart continues exactly where the run stopped.
+void TimeLoop::stopOnSignal(int signal) {
+    if (!time_.writeTime()) writeFields();
+    writeCheckpoint();
+    char line[256];
+    std::snprintf(line, sizeof(line), "%s at step %ld, t = %.9g s: the state is written to %s; continue with --restart",
+                  signalName(signal).c_str(), time_.step(), time_.time(), (checkpointDir_ / "state.bin").string().c_str());
+    log_.record("run stopped: " + std::string(line));
+    throw StopRequested(line, signal);
 }
 
 std::vector<StageTime> TimeLoop::stageTimes() const {

@@ -8,6 +8,8 @@
 // A step that meets a non-finite value is undone (the saved state of its
 // start comes back), that state is written to output/lastGood.vtu, and a
 // RunError names the step, time, deltaT, Courant number and what went wrong.
+// A SIGINT or SIGTERM (StopRequest.hpp) ends the run after the step under
+// way, with its fields and a checkpoint written.
 //
 //   algorithm::TimeLoop loop(theCase, mesh, theCase.dir() / "output", log, restart);
 //   loop.run();
@@ -55,8 +57,10 @@ public:
 
 private:
     [[noreturn]] void stopWithLastGood(const std::string& what);
+    [[noreturn]] void stopOnSignal(int signal);
     void writeFields();
     void afterStep();
+    void warnUnconverged();
     std::string progressLine() const;
 
     const Case& case_;
@@ -72,7 +76,7 @@ private:
     bool restart_;
     std::unique_ptr<io::CsvHistory> history_;
     double courant_ = 0, startTime_ = 0, startWall_ = 0, outputSeconds_ = 0, stepSeconds_ = 0;
-    long steps_ = 0;
+    long steps_ = 0, unconverged_ = 0;
 };
 
 }  // namespace numels::algorithm

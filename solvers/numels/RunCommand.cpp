@@ -2,6 +2,7 @@
 
 #include "InputError.hpp"
 #include "algorithm/Case.hpp"
+#include "algorithm/StopRequest.hpp"
 #include "algorithm/TimeLoop.hpp"
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
@@ -41,8 +42,13 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     const auto mesh = checkedMesh(c, false);
     io::Log log;
     algorithm::TimeLoop loop(c, *mesh, c.dir() / "output", log, args.restart);
+    algorithm::installStopHandlers();
     try {
         loop.run();
+    } catch (const algorithm::StopRequested&) {
+        throw;  // the time loop logged it
+    } catch (const RunError&) {
+        throw;  // likewise
     } catch (const std::exception& e) {
         log.record(std::string("numels: ") + e.what());
         throw;

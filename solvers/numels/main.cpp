@@ -3,12 +3,16 @@
 #include "Commands.hpp"
 
 #include "InputError.hpp"
+#include "algorithm/StopRequest.hpp"
 
 #include <iostream>
 
 int main(int argc, char** argv) {
     try {
         return numels::cli::dispatch(argc, argv);
+    } catch (const numels::algorithm::StopRequested& e) {
+        std::cerr << "numels: run stopped by " << e.what() << '\n';
+        return 128 + e.signal();
     } catch (const numels::InputError& e) {
         std::cerr << "numels: " << e.what() << '\n';
         return 2;

@@ -55,3 +55,9 @@ numels_error_test(misspeltPreconditioner "did you mean \"DIC\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=solvers.p={\"type\":\"pcg\",\"preconditioner\":\"dic\"}")
 numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you mean \"overRelaxed\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set schemes.nonOrthogonalCorrection=overrelaxed)
+numels_error_test(functionNameTakenByTheRun "the name \"alpha\" is taken by the run's own output"
+                  check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"alpha\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]")
+numels_error_test(functionNameEscapesOutput "the name \"../../escaped\" names files under output/, so it must be a plain file name"
+                  check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"../../escaped\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]")
+numels_error_test(bodiesNotReadYet "bodies: no solver mode reads \"bodies\" yet"
+                  check ${base} "--set=bodies=[{\"name\":\"hull\"}]")

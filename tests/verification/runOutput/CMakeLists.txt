@@ -1,1 +1,1 @@
-numels_add_verification_test(NAME runOutputVerification SOURCES RunOutputTest.cpp)
+numels_add_verification_test(NAME runOutputVerification SOURCES RunOutputTest.cpp RunLogTest.cpp)
