@@ -6,9 +6,8 @@
 #include "algorithm/FunctionObject.hpp"
 #include "io/CsvHistory.hpp"
 
-#include <optional>
-
 #include <memory>
+#include <optional>
 
 namespace numels::functions {
 

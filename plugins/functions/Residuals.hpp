@@ -10,7 +10,6 @@
 #include "io/CsvHistory.hpp"
 
 #include <optional>
-
 #include <memory>
 #include <vector>
 
