@@ -3,7 +3,6 @@
 # published data), plugin-sdk/ (an out-of-tree plugin against the installed core).
 find_package(GTest REQUIRED)
 include(GoogleTest)
-set(NUMELS_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "The shared reference folder (validation data)")
 find_program(NUMELS_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 # Labels for the tests gtest_discover_tests() finds: with CMake 3.25 its
@@ -22,7 +21,6 @@ function(numels_add_unit_test)
   target_link_libraries(${T_NAME} PRIVATE numels_core GTest::gmock GTest::gtest GTest::gtest_main ${T_LIBRARIES})
   target_compile_options(${T_NAME} PRIVATE ${NUMELS_WARNINGS})
   target_compile_definitions(${T_NAME} PRIVATE NUMELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                               NUMELS_SHARED_DIR="${NUMELS_SHARED_DIR}"
                                                NUMELS_PLUGIN_DIR="${NUMELS_PLUGIN_OUTPUT_DIR}")
   if(T_DEPENDS)
     add_dependencies(${T_NAME} ${T_DEPENDS})

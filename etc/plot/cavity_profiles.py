@@ -15,11 +15,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-VALIDATION = Path(__file__).resolve().parents[2].parent / "shared" / "validation"
+REFERENCE_DATA = Path(__file__).resolve().parents[2] / "tests" / "verification" / "data"
 
 
 def table(name):
-    with open(VALIDATION / name) as f:
+    with open(REFERENCE_DATA / name) as f:
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 

@@ -1,7 +1,7 @@
 # Verification: real cases run through the library and compared with their
-# reference (exact solutions here; published data in ../shared/validation
-# for later cases). Quick versions carry the label "verification"; the full
-# grid sequences also carry "long" (ctest -L long).
+# reference (exact solutions, or published data copied into data/ with each
+# file's source header). Quick versions carry the label "verification"; the
+# full grid sequences also carry "long" (ctest -L long).
 
 # numels_add_verification_test(NAME <name> SOURCES <files> [LABELS <labels>])
 function(numels_add_verification_test)
@@ -18,7 +18,8 @@ endfunction()
 add_library(numels_verification_support STATIC CaseRunner.cpp)
 target_link_libraries(numels_verification_support PUBLIC numels_core)
 target_compile_definitions(numels_verification_support PUBLIC NUMELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           NUMELS_SHARED_DIR="${NUMELS_SHARED_DIR}" NUMELS_PLUGIN_DIR="${NUMELS_PLUGIN_OUTPUT_DIR}")
+                           NUMELS_REFERENCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                           NUMELS_PLUGIN_DIR="${NUMELS_PLUGIN_OUTPUT_DIR}")
 target_include_directories(numels_verification_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(alphaTransport)

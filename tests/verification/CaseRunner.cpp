@@ -137,7 +137,7 @@ Vortex primaryVortex(const fields::CellField<Vec3>& U) {
     return {psiMin, C0.x() + shift.x(), C0.y() + shift.y()};
 }
 
-std::filesystem::path validationDir() { return std::filesystem::path(NUMELS_SHARED_DIR) / "validation"; }
+std::filesystem::path referenceDataDir() { return NUMELS_REFERENCE_DATA_DIR; }
 
 ReferenceTable ReferenceTable::read(const std::filesystem::path& file) {
     std::ifstream in(file);

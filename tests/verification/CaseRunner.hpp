@@ -62,7 +62,7 @@ struct Vortex {
 };
 Vortex primaryVortex(const fields::CellField<Vec3>& U);
 
-/// A CSV of ../shared/validation: '#' lines skipped, then a header row.
+/// A CSV of referenceDataDir(): '#' lines skipped, then a header row.
 struct ReferenceTable {
     std::vector<std::string> columns;
     std::vector<std::vector<double>> rows;
@@ -70,8 +70,9 @@ struct ReferenceTable {
     std::vector<double> column(const std::string& name) const;
 };
 
-/// The shared validation folder.
-std::filesystem::path validationDir();
+/// tests/verification/data: the published reference data, copied into the
+/// repository with each file's source header.
+std::filesystem::path referenceDataDir();
 
 /// Measures of a transported shape against a reference field.
 struct ShapeError {

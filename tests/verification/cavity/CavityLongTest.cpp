@@ -1,7 +1,7 @@
 // cases/cavity at Re = 1000 on 128^2 (label long, about three minutes): against
 // Ghia, Ghia & Shin (1982). Tolerances: u and v RMS below 0.02 of the lid
 // speed (a second-order code agrees to 0.01-0.02 at Re = 1000:
-// ../shared/validation/README.md §1); the primary vortex within 3% of Ghia's
+// tests/verification/data/README.md); the primary vortex within 3% of Ghia's
 // psi_min and within one cell of its centre. The run stops at t = 60 s: on
 // 128^2 max|dU/dt| / max|U| levels off near 1e-4 1/s instead of reaching the
 // case's 1e-6, and the Ghia differences at t = 50 s and 200 s agree to two

@@ -1,7 +1,7 @@
 // cases/cavity against Ghia, Ghia & Shin (1982), Re = 100 on 64^2: the RMS
 // difference of u along x = 0.5 and of v along y = 0.5 at Ghia's 17 points,
 // in lid-speed units, below 0.01 (a second-order code at this resolution
-// typically agrees to about 0.01: ../shared/validation/README.md §1); the
+// typically agrees to about 0.01: tests/verification/data/README.md); the
 // primary vortex within 2% of Ghia's psi_min and a cell of its centre; and every
 // step's flux divergence-free to the pressure solver's tolerance.
 #include "GhiaComparison.hpp"

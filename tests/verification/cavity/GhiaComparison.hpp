@@ -23,8 +23,8 @@ struct GhiaErrors {
 };
 
 inline GhiaErrors ghiaErrors(const FlowRun& r, int Re) {
-    const auto u = ReferenceTable::read(validationDir() / "ghia1982_table1_u_vertical_centreline.csv");
-    const auto v = ReferenceTable::read(validationDir() / "ghia1982_table2_v_horizontal_centreline.csv");
+    const auto u = ReferenceTable::read(referenceDataDir() / "ghia1982_table1_u_vertical_centreline.csv");
+    const auto v = ReferenceTable::read(referenceDataDir() / "ghia1982_table2_v_horizontal_centreline.csv");
     std::vector<Vec3> onVertical, onHorizontal;
     for (double y : u.column("y")) onVertical.emplace_back(0.5, std::clamp(y, 1e-9, 1 - 1e-9), 0.05);
     for (double x : v.column("x")) onHorizontal.emplace_back(std::clamp(x, 1e-9, 1 - 1e-9), 0.5, 0.05);
@@ -35,7 +35,7 @@ inline GhiaErrors ghiaErrors(const FlowRun& r, int Re) {
 
 /// Ghia's primary vortex (psi_min and its centre) at Re.
 inline Vortex ghiaVortex(int Re) {
-    const auto table = ReferenceTable::read(validationDir() / "ghia1982_primary_vortex.csv");
+    const auto table = ReferenceTable::read(referenceDataDir() / "ghia1982_primary_vortex.csv");
     const auto res = table.column("Re");
     for (std::size_t i = 0; i < res.size(); ++i)
         if (res[i] == Re) return {table.column("psi_min")[i], table.column("x_c")[i], table.column("y_c")[i]};

@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 
 namespace numels::verification {
@@ -23,8 +22,7 @@ struct Profile {
 };
 
 Profile erturkLineAB() {
-    const auto table = ReferenceTable::read(std::filesystem::path(NUMELS_SOURCE_DIR) / "tests" / "verification" /
-                                            "data" / "erturk2007_skewed_cavity_beta45_re100_u_lineAB.csv");
+    const auto table = ReferenceTable::read(referenceDataDir() / "erturk2007_skewed_cavity_beta45_re100_u_lineAB.csv");
     Profile p;
     const auto x = table.column("x"), y = table.column("y");
     p.u = table.column("u");
@@ -58,8 +56,6 @@ double psiMin(int n, const std::string& correction, double* erturkRms = nullptr)
     testing::Test::RecordProperty(correction + std::to_string(n), std::to_string(psi));
     const double rms = rmsAgainstErturk(r.solver->U(), correction + ", " + std::to_string(n) + "^2");
     testing::Test::RecordProperty("erturkRms_" + correction + std::to_string(n), std::to_string(rms));
-    std::printf("skewedCavity %s %d^2: psi_min %.6f, u RMS against Erturk & Dursun on A-B %.5f\n", correction.c_str(),
-                n, psi, rms);
     if (erturkRms) *erturkRms = rms;
     return psi;
 }
