@@ -15,11 +15,12 @@ function(numels_add_verification_test)
   numels_label_discovered_tests(${T_NAME} verification ${T_LABELS})
 endfunction()
 
-add_library(numels_verification_support STATIC CaseRunner.cpp)
-target_link_libraries(numels_verification_support PUBLIC numels_core)
+add_library(numels_verification_support STATIC CaseRunner.cpp TestFolder.cpp)
+target_link_libraries(numels_verification_support PUBLIC numels_core GTest::gtest)
 target_compile_definitions(numels_verification_support PUBLIC NUMELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            NUMELS_REFERENCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                           NUMELS_PLUGIN_DIR="${NUMELS_PLUGIN_OUTPUT_DIR}")
+                           NUMELS_PLUGIN_DIR="${NUMELS_PLUGIN_OUTPUT_DIR}"
+                           NUMELS_TEST_TMP_DIR="${PROJECT_BINARY_DIR}/tests/tmp")
 target_include_directories(numels_verification_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(alphaTransport)

@@ -1,4 +1,5 @@
 #include "CaseRunner.hpp"
+#include "TestFolder.hpp"
 
 #include "fields/BoundaryBuilder.hpp"
 #include "fields/CellLocator.hpp"
@@ -36,8 +37,8 @@ AlphaRun::AlphaRun(const std::string& caseName, const std::vector<std::string>& 
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
-    const auto out = std::filesystem::temp_directory_path() / ("numels-verify-" + caseName);
-    solver = std::make_unique<algorithm::AlphaTransport>(*theCase, *mesh, out, log);
+    outputDir = runFolder(caseName);
+    solver = std::make_unique<algorithm::AlphaTransport>(*theCase, *mesh, outputDir, log);
 }
 
 void AlphaRun::run() {
@@ -49,8 +50,8 @@ FlowRun::FlowRun(const std::string& caseName, const std::vector<std::string>& ov
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
-    const auto out = std::filesystem::temp_directory_path() / ("numels-verify-" + caseName);
-    solver = std::make_unique<algorithm::IncompressibleFlow>(*theCase, *mesh, out, log);
+    outputDir = runFolder(caseName);
+    solver = std::make_unique<algorithm::IncompressibleFlow>(*theCase, *mesh, outputDir, log);
 }
 
 void FlowRun::run() {

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a case of cases/ through the library, as `numels run` does but with
-// the output in a temporary folder, for verification tests and reports.
+// the output in a folder of the running test (TestFolder.hpp), for
+// verification tests and reports.
 #include "algorithm/AlphaTransport.hpp"
 #include "algorithm/IncompressibleFlow.hpp"
 #include "algorithm/Case.hpp"
@@ -33,6 +34,7 @@ struct AlphaRun {
 
     std::unique_ptr<algorithm::Case> theCase;
     std::unique_ptr<mesh::PolyMesh> mesh;
+    std::filesystem::path outputDir;  ///< this run's own folder (TestFolder.hpp)
     io::Log log;
     std::unique_ptr<algorithm::AlphaTransport> solver;
 };
@@ -45,6 +47,7 @@ struct FlowRun {
 
     std::unique_ptr<algorithm::Case> theCase;
     std::unique_ptr<mesh::PolyMesh> mesh;
+    std::filesystem::path outputDir;  ///< this run's own folder (TestFolder.hpp)
     io::Log log;
     std::unique_ptr<algorithm::IncompressibleFlow> solver;
 };

@@ -16,8 +16,8 @@ namespace {
 TEST(FailedRun, DivergenceStopsWithWhereAndTheLastGoodState) {
     FlowRun r("skewedCavity", {"mesh.blocks.0.cells=[16,16,1]", "schemes.nonOrthogonalCorrection=orthogonalCorrection",
                                "solvers.nNonOrthogonalCorrectors=30", "time.endTime=2", "output.functions=[]"});
-    const auto lastGood = std::filesystem::temp_directory_path() / "numels-verify-skewedCavity" / "lastGood.vtu";
-    std::filesystem::remove(lastGood);
+    const auto lastGood = r.outputDir / "lastGood.vtu";
+    ASSERT_FALSE(std::filesystem::exists(lastGood));  // the run's folder is new
     std::string message;
     try {
         r.run();

@@ -12,10 +12,9 @@ namespace numels::verification {
 namespace {
 
 TEST(RunOutput, EndTimeBetweenWriteTimesGetsItsOwnFile) {
-    const auto dir = std::filesystem::temp_directory_path() / "numels-verify-taylorGreen";
-    std::filesystem::remove_all(dir);
     FlowRun r("taylorGreen", {"mesh.blocks.0.cells=[8,8,1]", "time.endTime=0.3", "time.writeInterval=0.25",
                               "output.functions=[]"});
+    const auto& dir = r.outputDir;
     r.solver->run();
     for (const char* f : {"vtk/case_000000.vtu", "vtk/case_000001.vtu", "vtk/case_000002.vtu"})
         EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
