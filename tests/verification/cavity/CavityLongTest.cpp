@@ -22,8 +22,8 @@ TEST(CavityLong, GhiaRe1000On128Cells) {
     EXPECT_LT(r.solver->relativeChange(), 1e-3);
     const GhiaErrors e = ghiaErrors(r, 1000);
     const Vortex vortex = primaryVortex(r.solver->U()), ghia = ghiaVortex(1000);
-    std::printf("cavity Re 1000 128^2: u RMS %.4f, v RMS %.4f; psi_min %.6f at (%.4f, %.4f), Ghia %.6f at (%.4f, %.4f)\n",
-                e.u, e.v, vortex.psi, vortex.x, vortex.y, ghia.psi, ghia.x, ghia.y);
+    RecordProperty("ghiaRms", std::to_string(e.u) + " " + std::to_string(e.v));
+    RecordProperty("psiMin", std::to_string(vortex.psi) + " at " + std::to_string(vortex.x) + " " + std::to_string(vortex.y));
     recordMeasure("u RMS against Ghia, x = 0.5, Re 1000", e.u, "<", 0.02, "Ghia et al. 1982, 17 points; 2% of the lid speed");
     EXPECT_LT(e.u, 0.02);
     recordMeasure("v RMS against Ghia, y = 0.5, Re 1000", e.v, "<", 0.02, "Ghia et al. 1982, 17 points; 2% of the lid speed");

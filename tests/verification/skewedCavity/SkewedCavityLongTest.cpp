@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 namespace numels::verification {
 namespace {
@@ -24,7 +23,7 @@ double psiMin30(int n, const std::string& correction) {
     r.run();
     if (correction != "none") EXPECT_TRUE(r.solver->steady());  // uncorrected, it has not settled at t = 100 s
     const double psi = primaryVortex(r.solver->U()).psi;
-    std::printf("skewedCavity 30 degrees %s %d^2: psi_min %.6f\n", correction.c_str(), n, psi);
+    testing::Test::RecordProperty("psiMin30_" + correction + std::to_string(n), std::to_string(psi));
     return psi;
 }
 

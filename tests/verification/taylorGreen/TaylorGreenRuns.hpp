@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -86,8 +85,6 @@ inline std::vector<double> spatialOrders(const std::vector<int>& grids, double d
         worstDivergence = std::max(worstDivergence, r.divergence);
         EXPECT_LT(r.divergence, 1e-9) << n << "^2";
         testing::Test::RecordProperty("error" + std::to_string(n), std::to_string(r.error));
-        std::printf("taylorGreen%s Re 100, CrankNicolson, dt = %g h, t = %g s, %d^2: relative RMS error %.4e\n",
-                    meshName.empty() ? "" : (" " + meshName + ",").c_str(), dtPerH, endTime, n, r.error);
     }
     recordMeasure("largest |net outflow| / V of the last step [1/s]", worstDivergence, "<", 1e-9,
                   "the direct pressure solve");
@@ -97,7 +94,8 @@ inline std::vector<double> spatialOrders(const std::vector<int>& grids, double d
     recordCurve("taylorGreenSpace", label.str(), h, errors);
     for (std::size_t i = 1; i < errors.size(); ++i) {
         orders.push_back(std::log2(errors[i - 1] / errors[i]));
-        std::printf("  order %d^2 -> %d^2: %.3f\n", grids[i - 1], grids[i], orders.back());
+        testing::Test::RecordProperty("order" + std::to_string(grids[i - 1]) + "to" + std::to_string(grids[i]),
+                                      std::to_string(orders.back()));
     }
     return orders;
 }
@@ -130,9 +128,7 @@ inline double temporalOrder(const std::string& timeScheme, int n) {
     for (double dt : {0.02, 0.01, 0.005}) runs.push_back(run(n, dt, timeScheme, 0.1, 0.1));
     const double e1 = difference(runs[0], runs[1]), e2 = difference(runs[1], runs[2]);
     const double order = std::log2(e1 / e2);
-    std::printf("taylorGreen Re 10, %s, %d^2, dt 0.02/0.01/0.005: relative |U(dt) - U(dt/2)| %.4e, then %.4e: "
-                "order %.3f\n",
-                timeScheme.c_str(), n, e1, e2, order);
+    testing::Test::RecordProperty("temporalDifferences", std::to_string(e1) + " " + std::to_string(e2));
     testing::Test::RecordProperty("temporalOrder", std::to_string(order));
     recordCurve("taylorGreenTime", timeScheme + ", Re 10, " + std::to_string(n) + "^2", {0.02, 0.01}, {e1, e2});
     return order;
