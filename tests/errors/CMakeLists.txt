@@ -1,16 +1,23 @@
-# Bad input: each gives one clear message on stderr and a non-zero exit.
+# Bad input: each gives one clear message on stderr and exit status 2 (the
+# status of an InputError in solvers/numels/main.cpp). expect-error.sh fails
+# the test on any other status (0, a failed run's 3, a crash) or when stderr
+# does not match; the harness tests at the end prove that it does.
 set(numels $<TARGET_FILE:numels>)
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect-error.sh)
+set(expectSuccess ${CMAKE_CURRENT_SOURCE_DIR}/expect-success.sh)
 set(base ${CMAKE_CURRENT_SOURCE_DIR}/base)
+set(inputErrorStatus 2)
 
-# numels_error_test(NAME REGEX ARGS...)
+# numels_error_test(NAME REGEX ARGS...): numels ARGS exits with an input error whose stderr matches REGEX.
 function(numels_error_test name regex)
-  add_test(NAME errors.${name} COMMAND ${expect} "${regex}" ${numels} ${ARGN})
+  add_test(NAME errors.${name} COMMAND ${expect} ${inputErrorStatus} "${regex}" ${numels} ${ARGN})
   set_tests_properties(errors.${name} PROPERTIES LABELS "errors;quick")
 endfunction()
 
-add_test(NAME errors.baseCaseIsValid COMMAND ${numels} check ${base})
-set_tests_properties(errors.baseCaseIsValid PROPERTIES LABELS "errors;quick" PASS_REGULAR_EXPRESSION "Case OK")
+# Exit status 0, nothing on stderr and "Case OK" on stdout (PASS_REGULAR_EXPRESSION
+# alone would ignore the exit status).
+add_test(NAME errors.baseCaseIsValid COMMAND ${expectSuccess} "^Case OK" ${numels} check ${base})
+set_tests_properties(errors.baseCaseIsValid PROPERTIES LABELS "errors;quick")
 
 numels_error_test(misspeltScheme "unknown scheme \"cicsam\" for alpha; did you mean \"CICSAM\"\\? \\(names are case-sensitive\\)"
                   check ${base} --set schemes.convection.alpha=cicsam)
@@ -27,7 +34,8 @@ numels_error_test(missingRequiredKey "time: missing required key \"writeInterval
 numels_error_test(malformedJson "malformedJson/case.json:4:[0-9]+: JSON syntax error"
                   check ${CMAKE_CURRENT_SOURCE_DIR}/malformedJson)
 numels_error_test(missingCaseFolder "no such case folder" check ${CMAKE_CURRENT_SOURCE_DIR}/noSuchCase)
-numels_error_test(missingOpenFoamMesh "constant/polyMesh"
+numels_error_test(missingOpenFoamMesh
+                  "case.json: mesh.path: no OpenFOAM mesh folder \".*/base/constant/polyMesh\" \\(expected points, faces, owner, neighbour and boundary in it\\)"
                   check ${base} "--set=mesh={\"type\":\"openfoam\",\"path\":\"constant/polyMesh\"}")
 numels_error_test(negativeVolumeMesh "cell 0 has negative volume" check ${CMAKE_CURRENT_SOURCE_DIR}/invertedBlock)
 numels_error_test(unknownPatch "no patch \"outlett\" in the mesh; did you mean \"outlet\""
@@ -52,3 +60,15 @@ numels_error_test(misspeltPreconditioner "did you mean \"DIC\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=solvers.p={\"type\":\"pcg\",\"preconditioner\":\"dic\"}")
 numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you mean \"overRelaxed\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set schemes.nonOrthogonalCorrection=overrelaxed)
+
+# The harness itself: each of these must fail (WILL_FAIL), so that a numels that
+# accepts bad input, exits with the wrong status or prints the wrong message
+# cannot pass an error test.
+add_test(NAME errors.harness.exitZeroFails COMMAND ${expect} ${inputErrorStatus} "." ${numels} check ${base})
+add_test(NAME errors.harness.wrongStatusFails COMMAND ${expect} 3 "unknown command \"rnu\"" ${numels} rnu ${base})
+add_test(NAME errors.harness.wrongMessageFails COMMAND ${expect} ${inputErrorStatus} "unknown option" ${numels} rnu ${base})
+add_test(NAME errors.harness.errorIsNoSuccess COMMAND ${expectSuccess} "." ${numels} rnu ${base})
+add_test(NAME errors.harness.wrongOutputIsNoSuccess COMMAND ${expectSuccess} "^Case not OK" ${numels} check ${base})
+set_tests_properties(errors.harness.exitZeroFails errors.harness.wrongStatusFails errors.harness.wrongMessageFails
+                     errors.harness.errorIsNoSuccess errors.harness.wrongOutputIsNoSuccess
+                     PROPERTIES WILL_FAIL TRUE LABELS "errors;quick")

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# expect-error.sh REGEX COMMAND...: passes when COMMAND exits non-zero and its
-# standard error matches the extended regular expression REGEX.
-regex=$1; shift
+# expect-error.sh CODE REGEX COMMAND...: passes only when COMMAND exits with
+# status CODE (numels: 2 for bad input, 3 for a failed run) and its standard
+# error matches the extended regular expression REGEX. Any other status (0, a
+# different error, a crash) or a non-matching message fails the test.
+if [ "$#" -lt 3 ]; then echo "usage: expect-error.sh CODE REGEX COMMAND..."; exit 1; fi
+code=$1 regex=$2; shift 2
 err=$("$@" 2>&1 >/dev/null); status=$?
-if [ "$status" -eq 0 ]; then echo "expected a non-zero exit from: $*"; exit 1; fi
+if [ "$status" -ne "$code" ]; then
+  printf 'expected exit status %s, found %s, from: %s\nstderr:\n%s\n' "$code" "$status" "$*" "$err"; exit 1
+fi
 if ! grep -Eq -- "$regex" <<<"$err"; then
   printf 'stderr did not match /%s/:\n%s\n' "$regex" "$err"; exit 1
 fi
