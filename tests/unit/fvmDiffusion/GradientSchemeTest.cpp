@@ -144,14 +144,22 @@ TEST(GradientScheme, MismatchedSizesAreAProgrammingError) {
     EXPECT_THROW(scheme->gradient(phi, boundary, grad), std::invalid_argument);
 }
 
-TEST(GradientScheme, CreatedByNameOrObject) {
-    const auto mesh = test::unitSquare(2);
+TEST(GradientScheme, CreatedByNameOrObjectAsTheNamedScheme) {
+    // On the distorted mesh least squares is exact for a linear field and
+    // Gauss is not (skewed faces): the two names give the two schemes.
+    const auto mesh = test::distortedSquare(8);
+    const Sampled s(*mesh, linear);
+    std::vector<double> errors;
     for (const char* name : {"Gauss", "leastSquares"}) {
         SCOPED_TRACE(name);
         EXPECT_TRUE(registry::Registry<fvm::GradientScheme>::instance().has(name));
-        EXPECT_NE(makeGradient(*mesh, "\"" + std::string(name) + "\""), nullptr);
-        EXPECT_NE(makeGradient(*mesh, R"({"type": ")" + std::string(name) + "\"}"), nullptr);
+        const auto byName = gradientOf(*makeGradient(*mesh, "\"" + std::string(name) + "\""), s);
+        const auto byObject = gradientOf(*makeGradient(*mesh, R"({"type": ")" + std::string(name) + "\"}"), s);
+        EXPECT_EQ(byName, byObject);
+        errors.push_back(maxError(*mesh, byName, [](const Vec3&) { return linearGrad; }, false));
     }
+    EXPECT_GT(errors[0], 1e-3 * linearGrad.norm());
+    EXPECT_LT(errors[1], 1e-10);
 }
 
 TEST(GradientScheme, ListedInTheCatalogue) {
