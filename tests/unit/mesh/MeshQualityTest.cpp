@@ -6,9 +6,20 @@
 #include "mesh/MeshQuality.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace numels::mesh::test {
 namespace {
+
+// checkMesh prints 16 significant digits; 1e-12 (in degrees, or relative for the
+// volume) leaves room for the round-off of the sums and ratios behind each figure.
+constexpr double checkMeshDigits = 1e-12;
+
+// An exactly orthogonal face has cos = 1 up to a rounding error or two, and acos
+// turns cos = 1 - 2 eps into an angle of sqrt(4 eps) rad, 1.7e-6 degrees.
+const double roundOffAngle = std::acos(1.0 - 2.0 * std::numeric_limits<double>::epsilon()) * 180.0 / std::numbers::pi;
 
 bool hasError(const QualityReport& r, const std::string& text) {
     return std::any_of(r.errors.begin(), r.errors.end(),
@@ -23,8 +34,8 @@ TEST(MeshQuality, SmallPolyMeshFiguresMatchCheckMesh) {
     EXPECT_TRUE(report.errors.empty());
     EXPECT_NEAR(report.totalVolume, 3.0, 1e-14);
     EXPECT_NEAR(report.maxAspectRatio, 2.0, 1e-14);
-    EXPECT_NEAR(report.maxNonOrthogonality, 23.33392766120055, 1e-12);
-    EXPECT_NEAR(report.averageNonOrthogonality, 19.91427656830079, 1e-12);
+    EXPECT_NEAR(report.maxNonOrthogonality, 23.33392766120055, checkMeshDigits);
+    EXPECT_NEAR(report.averageNonOrthogonality, 19.91427656830079, checkMeshDigits);
     EXPECT_NEAR(report.maxSkewness, 0.5326351900334024, 1e-14);
 }
 
@@ -34,27 +45,25 @@ TEST(MeshQuality, DamBreakFiguresMatchCheckMesh) {
     // (round-off: the mesh is orthogonal).
     const auto report = checkQuality(*OpenFoamMesh::read(fixture("damBreak/constant/polyMesh")));
     EXPECT_TRUE(report.errors.empty());
-    EXPECT_NEAR(report.totalVolume, 0.004962599128824138, 1e-12 * 0.004962599128824138);
-    EXPECT_NEAR(report.maxAspectRatio, 2.350932703541918, 1e-12);
-    EXPECT_NEAR(report.maxNonOrthogonality, 0.0, 1e-6);
-    EXPECT_NEAR(report.averageNonOrthogonality, 0.0, 1e-6);
+    EXPECT_NEAR(report.totalVolume, 0.004962599128824138, checkMeshDigits * 0.004962599128824138);
+    EXPECT_NEAR(report.maxAspectRatio, 2.350932703541918, checkMeshDigits);
+    EXPECT_NEAR(report.maxNonOrthogonality, 0.0, roundOffAngle);
+    EXPECT_NEAR(report.averageNonOrthogonality, 0.0, roundOffAngle);
     EXPECT_LT(report.maxSkewness, 1e-12);
 }
 
-TEST(MeshQuality, SkewedBlocksFiguresMatchCheckMeshUpToWarpedFaceCentres) {
+TEST(MeshQuality, SkewedBlocksFiguresMatchCheckMeshOnWarpedFaces) {
     // checkMesh: Max aspect ratio = 2.958626178241279, Total volume = 2.142916666666667,
     // Mesh non-orthogonality Max: 21.80019554200269 average: 16.96081603549253,
-    // Max skewness = 0.5961383118185708. This mesh has warped faces, whose centres
-    // MeshGeometry weights by the triangles' projected areas (as OpenFOAM-dev does)
-    // and checkMesh v1912 by their magnitudes: the figures that use face centres
-    // then agree to some 1e-6 only (with magnitudes they agree to 1e-15).
+    // Max skewness = 0.5961383118185708. This mesh has warped faces; MeshGeometry
+    // weights their triangles' centres by area magnitudes, as checkMesh does.
     const auto report = checkQuality(*OpenFoamMesh::read(fixture("skewedBlocks/constant/polyMesh")));
     EXPECT_TRUE(report.errors.empty());
     EXPECT_NEAR(report.totalVolume, 2.142916666666667, 1e-14);
-    EXPECT_NEAR(report.maxAspectRatio, 2.958626178241279, 1e-12);
-    EXPECT_NEAR(report.maxNonOrthogonality, 21.80019554200269, 1e-6);
-    EXPECT_NEAR(report.averageNonOrthogonality, 16.96081603549253, 1e-5);
-    EXPECT_NEAR(report.maxSkewness, 0.5961383118185708, 1e-5);
+    EXPECT_NEAR(report.maxAspectRatio, 2.958626178241279, checkMeshDigits);
+    EXPECT_NEAR(report.maxNonOrthogonality, 21.80019554200269, checkMeshDigits);
+    EXPECT_NEAR(report.averageNonOrthogonality, 16.96081603549253, checkMeshDigits);
+    EXPECT_NEAR(report.maxSkewness, 0.5961383118185708, checkMeshDigits);
 }
 
 TEST(MeshQuality, OpenCellAndOpenBoundaryAreReported) {
