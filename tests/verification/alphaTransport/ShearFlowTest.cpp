@@ -1,7 +1,8 @@
 // cases/shearFlow (Rider & Kothe 1998 single vortex, T = 2): the shape error
 // E1 = sum |alpha(T) - alpha(0)| dx dy of CICSAM falls with refinement
-// 32^2 -> 64^2 -> 128^2 at an observed order of at least 1; volume is
-// conserved to round-off; alpha stays within [0, 1] to the stated tolerance.
+// 32^2 -> 64^2 -> 128^2 at an observed order of at least 1 over the sequence
+// and close to 1 on each grid pair; volume is conserved to round-off; alpha
+// stays within [0, 1] to the implicit solve's tolerance.
 #include "CaseRunner.hpp"
 #include "Record.hpp"
 
@@ -21,8 +22,12 @@ ShapeError runShearFlow(int n, const std::string& scheme) {
     return shapeError(*r.mesh, r.solver->alpha().values(), r.solver->initialAlpha());
 }
 
-// Boundedness reached by CICSAM with Crank-Nicolson at Co = 0.5 (measured, see cases/shearFlow/README.md).
+// The implicit alpha solve stops at a normalised residual of 1e-6 (cases/shearFlow solvers.alpha.tolerance).
 constexpr double boundTolerance = 1e-6;
+// A compressive algebraic scheme smears the interface over a few cells: E1 is first order in h.
+constexpr double expectedOrder = 1.0;
+// Each grid pair within 10% of it, as the Taylor-Green tests allow 10% below their order 2.
+constexpr double pairOrderTolerance = 0.1 * expectedOrder;
 
 TEST(ShearFlow, CicsamConvergesAtFirstOrderOrBetterAndConserves) {
     const ShapeError e32 = runShearFlow(32, "CICSAM");
@@ -37,8 +42,15 @@ TEST(ShearFlow, CicsamConvergesAtFirstOrderOrBetterAndConserves) {
     recordMeasure("E1 on 128^2", e128.E1, "<", e64.E1, "E1 on 64^2");
     EXPECT_LT(e128.E1, e64.E1);
     const double order = std::log(e32.E1 / e128.E1) / std::log(4.0);
-    recordMeasure("observed order of E1, 32^2 to 128^2", order, ">=", 1.0, "first order");
-    EXPECT_GE(order, 1.0);
+    recordMeasure("observed order of E1, 32^2 to 128^2", order, ">=", expectedOrder, "first order");
+    EXPECT_GE(order, expectedOrder);
+    const double order32to64 = std::log2(e32.E1 / e64.E1), order64to128 = std::log2(e64.E1 / e128.E1);
+    recordMeasure("observed order of E1, 32^2 to 64^2", order32to64, ">=", expectedOrder - pairOrderTolerance,
+                  "first order, less 10%");
+    EXPECT_GE(order32to64, expectedOrder - pairOrderTolerance);
+    recordMeasure("observed order of E1, 64^2 to 128^2", order64to128, ">=", expectedOrder - pairOrderTolerance,
+                  "first order, less 10%");
+    EXPECT_GE(order64to128, expectedOrder - pairOrderTolerance);
     for (const auto& e : {e32, e64, e128}) {
         EXPECT_LT(e.volumeError, 1e-12);  // round-off: the update is in flux form
         EXPECT_GE(e.minAlpha, -boundTolerance);

@@ -11,6 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 namespace numels::verification {
 namespace {
 
@@ -35,6 +39,31 @@ TEST(CavityLong, GhiaRe1000On128Cells) {
     EXPECT_NEAR(vortex.x, ghia.x, 1.0 / 128);
     recordMeasure("|y of the vortex centre - Ghia's|, Re 1000", std::abs(vortex.y - ghia.y), "<=", 1.0 / 128, "one cell");
     EXPECT_NEAR(vortex.y, ghia.y, 1.0 / 128);
+}
+
+// Grid self-convergence of psi_min at Re = 100 (cases/cavity/README.md): the
+// differences 32^2 -> 64^2 -> 128^2 fall at second order, and the Richardson
+// limit of 64^2 and 128^2 agrees with Ghia's psi_min to Ghia's own accuracy.
+TEST(CavityLong, PsiMinSelfConvergesAtSecondOrderAtRe100) {
+    std::vector<double> psi;
+    for (int n : {32, 64, 128}) {
+        FlowRun r("cavity", {"mesh.blocks.0.cells=[" + std::to_string(n) + "," + std::to_string(n) + ",1]",
+                             "physics.phase1.nu=0.01", "output.functions=[]"});
+        r.run();
+        ASSERT_TRUE(r.solver->steady()) << n << "^2";
+        psi.push_back(primaryVortex(r.solver->U()).psi);
+        RecordProperty("psiMin" + std::to_string(n), std::to_string(psi.back()));
+    }
+    const double order = std::log2(std::abs(psi[1] - psi[0]) / std::abs(psi[2] - psi[1]));
+    // The scheme is second order; 10% below it, as the Taylor-Green tests allow.
+    recordMeasure("observed order of psi_min, 32^2, 64^2, 128^2", order, ">=", 1.8, "second order, less 10%");
+    EXPECT_GE(order, 1.8);
+    const double richardson = psi[2] + (psi[2] - psi[1]) / 3.0;  // the formal order 2
+    const double ghia = ghiaVortex(100).psi;
+    // Ghia's psi_min is a 129^2 grid value, good to about 1e-3 relative (data/ghia1982_primary_vortex.csv).
+    recordMeasure("|Richardson psi_min(64^2, 128^2) - Ghia's|, Re 100", std::abs(richardson - ghia), "<=",
+                  1e-3 * std::abs(ghia), "Ghia et al. 1982's own accuracy, 0.1%");
+    EXPECT_NEAR(richardson, ghia, 1e-3 * std::abs(ghia));
 }
 
 }  // namespace

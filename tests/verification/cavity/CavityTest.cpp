@@ -2,8 +2,9 @@
 // difference of u along x = 0.5 and of v along y = 0.5 at Ghia's 17 points,
 // in lid-speed units, below 0.01 (a second-order code at this resolution
 // typically agrees to about 0.01: tests/verification/data/README.md); the
-// primary vortex within 2% of Ghia's psi_min and a cell of its centre; and every
-// step's flux divergence-free to the pressure solver's tolerance.
+// primary vortex within 0.5% of Ghia's psi_min and one Ghia grid spacing of
+// its centre; and every step's flux divergence-free to the pressure solver's
+// tolerance.
 #include "GhiaComparison.hpp"
 #include "Record.hpp"
 
@@ -46,15 +47,19 @@ TEST(Cavity, GhiaRe100On64CellsWithinOnePercentRms) {
     // Ghia: psi_min = -0.103423 at (0.6172, 0.7344) on their 129^2 grid.
     const Vortex ghia = ghiaVortex(100);
     const double psiGhia = ghia.psi, xGhia = ghia.x, yGhia = ghia.y;
-    recordMeasure("|psi_min - Ghia's|", std::abs(vortex.psi - psiGhia), "<=", 0.02 * std::abs(psiGhia),
-                  "2% of Ghia et al. 1982's psi_min " + std::to_string(psiGhia));
-    EXPECT_NEAR(vortex.psi, psiGhia, 0.02 * std::abs(psiGhia));
-    recordMeasure("|x of the vortex centre - Ghia's|", std::abs(vortex.x - xGhia), "<=", 1.0 / 64,
-                  "one cell; Ghia et al. 1982: x = " + std::to_string(xGhia));
-    EXPECT_NEAR(vortex.x, xGhia, 1.0 / 64);
-    recordMeasure("|y of the vortex centre - Ghia's|", std::abs(vortex.y - yGhia), "<=", 1.0 / 64,
-                  "one cell; Ghia et al. 1982: y = " + std::to_string(yGhia));
-    EXPECT_NEAR(vortex.y, yGhia, 1.0 / 64);
+    // Ghia's value is good to about 0.1% (its file header) and 64^2 is 0.22% from the Richardson limit (README).
+    const double psiTolerance = 0.005 * std::abs(psiGhia);
+    recordMeasure("|psi_min - Ghia's|", std::abs(vortex.psi - psiGhia), "<=", psiTolerance,
+                  "0.5% of Ghia et al. 1982's psi_min " + std::to_string(psiGhia));
+    EXPECT_NEAR(vortex.psi, psiGhia, psiTolerance);
+    // Ghia's centre is a point of their 129^2 grid: good to its spacing, 1/128 (its file header).
+    const double centreTolerance = 1.0 / 128;
+    recordMeasure("|x of the vortex centre - Ghia's|", std::abs(vortex.x - xGhia), "<=", centreTolerance,
+                  "Ghia's grid spacing; Ghia et al. 1982: x = " + std::to_string(xGhia));
+    EXPECT_NEAR(vortex.x, xGhia, centreTolerance);
+    recordMeasure("|y of the vortex centre - Ghia's|", std::abs(vortex.y - yGhia), "<=", centreTolerance,
+                  "Ghia's grid spacing; Ghia et al. 1982: y = " + std::to_string(yGhia));
+    EXPECT_NEAR(vortex.y, yGhia, centreTolerance);
 
     recordMeasure("u RMS against Ghia, x = 0.5", rmsU, "<", 0.01, "Ghia et al. 1982, 17 points; 1% of the lid speed");
     EXPECT_LT(rmsU, 0.01);
