@@ -1,4 +1,5 @@
 #include "CaseRunner.hpp"
+#include "TestFolder.hpp"
 
 #include "fields/BoundaryBuilder.hpp"
 #include "fields/CellLocator.hpp"
@@ -37,7 +38,7 @@ AlphaRun::AlphaRun(const std::string& caseName, const std::vector<std::string>& 
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
-    outputDir = dir.empty() ? std::filesystem::temp_directory_path() / ("numels-verify-" + caseName) / "output" : dir;
+    outputDir = dir.empty() ? runFolder(caseName) / "output" : dir;
     loop = std::make_unique<algorithm::TimeLoop>(*theCase, *mesh, outputDir, log, restart);
     solver = &dynamic_cast<algorithm::AlphaTransport&>(loop->mode());
 }
@@ -52,7 +53,7 @@ FlowRun::FlowRun(const std::string& caseName, const std::vector<std::string>& ov
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
-    outputDir = dir.empty() ? std::filesystem::temp_directory_path() / ("numels-verify-" + caseName) / "output" : dir;
+    outputDir = dir.empty() ? runFolder(caseName) / "output" : dir;
     loop = std::make_unique<algorithm::TimeLoop>(*theCase, *mesh, outputDir, log, restart);
     solver = &dynamic_cast<algorithm::IncompressibleFlow&>(loop->mode());
 }
@@ -147,7 +148,7 @@ Vortex primaryVortex(const fields::CellField<Vec3>& U) {
     return {psiMin, C0.x() + shift.x(), C0.y() + shift.y()};
 }
 
-std::filesystem::path validationDir() { return std::filesystem::path(NUMELS_SHARED_DIR) / "validation"; }
+std::filesystem::path referenceDataDir() { return NUMELS_REFERENCE_DATA_DIR; }
 
 ReferenceTable ReferenceTable::read(const std::filesystem::path& file) {
     std::ifstream in(file);

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a case of cases/ through the library, as `numels run` does but with
-// the output in a temporary folder, for verification tests and reports.
+// the output in a folder of the running test (TestFolder.hpp), for
+// verification tests and reports.
 #include "algorithm/AlphaTransport.hpp"
 #include "algorithm/IncompressibleFlow.hpp"
 #include "algorithm/Case.hpp"
@@ -28,7 +29,7 @@ registry::PluginLoader& plugins();
 
 /// A case set up and ready to step: case, mesh and solver.
 struct AlphaRun {
-    /// Output in `outputDir` (default: a temporary folder named by the case);
+    /// Output in `outputDir` (default: a folder of the running test's own, TestFolder.hpp);
     /// `restart` continues from the checkpoint beside it.
     AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides,
              std::filesystem::path outputDir = {}, bool restart = false);
@@ -37,8 +38,8 @@ struct AlphaRun {
 
     std::unique_ptr<algorithm::Case> theCase;
     std::unique_ptr<mesh::PolyMesh> mesh;
+    std::filesystem::path outputDir;  ///< this run's own folder (TestFolder.hpp)
     io::Log log;
-    std::filesystem::path outputDir;
     std::unique_ptr<algorithm::TimeLoop> loop;
     algorithm::AlphaTransport* solver = nullptr;  ///< the loop's mode
 };
@@ -52,8 +53,8 @@ struct FlowRun {
 
     std::unique_ptr<algorithm::Case> theCase;
     std::unique_ptr<mesh::PolyMesh> mesh;
+    std::filesystem::path outputDir;  ///< this run's own folder (TestFolder.hpp)
     io::Log log;
-    std::filesystem::path outputDir;
     std::unique_ptr<algorithm::TimeLoop> loop;
     algorithm::IncompressibleFlow* solver = nullptr;  ///< the loop's mode
 };
@@ -74,7 +75,7 @@ struct Vortex {
 };
 Vortex primaryVortex(const fields::CellField<Vec3>& U);
 
-/// A CSV of ../shared/validation: '#' lines skipped, then a header row.
+/// A CSV of referenceDataDir(): '#' lines skipped, then a header row.
 struct ReferenceTable {
     std::vector<std::string> columns;
     std::vector<std::vector<double>> rows;
@@ -82,8 +83,9 @@ struct ReferenceTable {
     std::vector<double> column(const std::string& name) const;
 };
 
-/// The shared validation folder.
-std::filesystem::path validationDir();
+/// tests/verification/data: the published reference data, copied into the
+/// repository with each file's source header.
+std::filesystem::path referenceDataDir();
 
 /// Measures of a transported shape against a reference field.
 struct ShapeError {

@@ -17,7 +17,7 @@ TEST(FailedRun, DivergenceStopsWithWhereAndTheLastGoodState) {
     FlowRun r("skewedCavity", {"mesh.blocks.0.cells=[16,16,1]", "schemes.nonOrthogonalCorrection=orthogonalCorrection",
                                "solvers.nNonOrthogonalCorrectors=30", "time.endTime=2", "output.functions=[]"});
     const auto lastGood = r.outputDir / "lastGood.vtu";
-    std::filesystem::remove(lastGood);
+    ASSERT_FALSE(std::filesystem::exists(lastGood));  // the run's folder is new
     std::string message;
     try {
         r.run();

@@ -7,6 +7,7 @@
 // agree to round-off: 1e-12 relative (the arithmetic is the same; only a
 // re-factorised pressure matrix could differ, by round-off).
 #include "CaseRunner.hpp"
+#include "TestFolder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,9 +63,7 @@ void addStrayRow(const std::filesystem::path& file) {
 }
 
 std::filesystem::path freshDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("numels-restart-" + name);
-    std::filesystem::remove_all(dir);
-    return dir / "output";
+    return testFolder() / name / "output";  // the test's own folder, new for each test
 }
 
 TEST(Restart, CavityReproducesTheUninterruptedRun) {

@@ -2,6 +2,7 @@
 // solve that stops at its iteration limit is a warning with the step and
 // time, and a run that stops on non-finite values leaves its message there.
 #include "CaseRunner.hpp"
+#include "TestFolder.hpp"
 #include "InputError.hpp"
 
 #include <gtest/gtest.h>
@@ -21,9 +22,7 @@ std::string readLog(const std::filesystem::path& outputDir) {
 }
 
 std::filesystem::path freshDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("numels-runlog-" + name);
-    std::filesystem::remove_all(dir);
-    return dir / "output";
+    return testFolder() / name / "output";  // the test's own folder, new for each test
 }
 
 TEST(RunLog, AnUnconvergedSolveIsAWarningWithStepAndTime) {

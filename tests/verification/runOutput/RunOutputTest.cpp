@@ -14,7 +14,7 @@ namespace {
 TEST(RunOutput, EndTimeBetweenWriteTimesGetsItsOwnFile) {
     FlowRun r("taylorGreen", {"mesh.blocks.0.cells=[8,8,1]", "time.endTime=0.3", "time.writeInterval=0.25",
                               "output.functions=[]"});
-    const auto dir = r.outputDir;
+    const auto& dir = r.outputDir;
     r.loop->run();
     for (const char* f : {"vtk/case_000000.vtu", "vtk/case_000001.vtu", "vtk/case_000002.vtu"})
         EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
