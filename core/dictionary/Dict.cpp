@@ -1,11 +1,15 @@
 #include "dictionary/Dict.hpp"
 
 #include "Types.hpp"
+#include "dictionary/Override.hpp"
 #include "dictionary/Suggest.hpp"
 
+#include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace numels::dictionary {
@@ -54,24 +58,21 @@ bool matches(const Json& v, ParamType type) {
     return true;
 }
 
-// Splits "a.b[0].c" or "a.b.0.c" into components.
-std::vector<std::string> splitPath(const std::string& path) {
-    std::vector<std::string> parts;
-    std::string cur;
-    for (char c : path) {
-        if (c == '.' || c == '[' || c == ']') {
-            if (!cur.empty()) parts.push_back(cur);
-            cur.clear();
-        } else {
-            cur += c;
-        }
-    }
-    if (!cur.empty()) parts.push_back(cur);
-    return parts;
-}
-
 bool isIndex(const std::string& s) {
     return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// The value of an index; false if it does not fit.
+bool toIndex(const std::string& s, std::size_t& value) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    return ec == std::errc() && end == s.data() + s.size();
+}
+
+// Whether key path `p` lies in what an override of key path `set` wrote.
+bool covers(const std::string& set, const std::string& p) {
+    if (set.empty()) return true;
+    if (p.compare(0, set.size(), set) != 0) return false;
+    return p.size() == set.size() || p[set.size()] == '.' || p[set.size()] == '[';
 }
 
 std::string joinPath(const std::string& base, const std::string& key) {
@@ -86,8 +87,17 @@ template <> double convert<double>(const Json& v, const Dict& d, const std::stri
     if (!v.is_number()) d.fail("expected a number, found " + Dict::show(v), key);
     return v.get<double>();
 }
+// An integer that int holds (a larger one would be cut to garbage).
+bool fitsInt(const Json& v) {
+    if (!isIntegral(v)) return false;
+    const double x = v.get<double>();
+    return x >= std::numeric_limits<int>::min() && x <= std::numeric_limits<int>::max();
+}
+
 template <> int convert<int>(const Json& v, const Dict& d, const std::string& key) {
     if (!isIntegral(v)) d.fail("expected an integer, found " + Dict::show(v), key);
+    if (!fitsInt(v)) d.fail("expected an integer of at most " + std::to_string(std::numeric_limits<int>::max()) +
+                                " in size, found " + Dict::show(v), key);
     return static_cast<int>(v.get<double>());
 }
 template <> long convert<long>(const Json& v, const Dict& d, const std::string& key) {
@@ -107,7 +117,8 @@ template <> Vec3 convert<Vec3>(const Json& v, const Dict& d, const std::string& 
     return Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
 }
 template <> std::array<int, 3> convert<std::array<int, 3>>(const Json& v, const Dict& d, const std::string& key) {
-    if (!v.is_array() || v.size() != 3 || !matches(v, ParamType::integerList))
+    if (!v.is_array() || v.size() != 3 || !matches(v, ParamType::integerList) || !fitsInt(v[0]) || !fitsInt(v[1]) ||
+        !fitsInt(v[2]))
         d.fail("expected 3 integers [nx, ny, nz], found " + Dict::show(v), key);
     return {static_cast<int>(v[0].get<double>()), static_cast<int>(v[1].get<double>()),
             static_cast<int>(v[2].get<double>())};
@@ -119,7 +130,10 @@ template <> std::vector<double> convert<std::vector<double>>(const Json& v, cons
 template <> std::vector<int> convert<std::vector<int>>(const Json& v, const Dict& d, const std::string& key) {
     if (!matches(v, ParamType::integerList)) d.fail("expected a list of integers, found " + Dict::show(v), key);
     std::vector<int> out;
-    for (const auto& e : v) out.push_back(static_cast<int>(e.get<double>()));
+    for (const auto& e : v) {
+        if (!fitsInt(e)) d.fail("expected a list of integers, found " + Dict::show(e) + " in it", key);
+        out.push_back(static_cast<int>(e.get<double>()));
+    }
     return out;
 }
 template <>
@@ -159,7 +173,8 @@ Dict Dict::readFile(const std::filesystem::path& file) {
 
 Dict Dict::parse(const std::string& text, const std::string& file) {
     try {
-        return fromJson(Json::parse(text), file);
+        // case.json may carry // and /* */ comments.
+        return fromJson(Json::parse(text, nullptr, true, true), file);
     } catch (const Json::parse_error& e) {
         auto [line, col] = lineColumn(text, e.byte == 0 ? 0 : e.byte - 1);
         std::string what = e.what();
@@ -167,6 +182,15 @@ Dict Dict::parse(const std::string& text, const std::string& file) {
         const auto colon = what.find(": ", what.find("parse error"));
         if (colon != std::string::npos) what = what.substr(colon + 2);
         throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": JSON syntax error: " + what);
+    } catch (const Json::out_of_range& e) {
+        // "number overflow parsing '1e999'": no position is given, so the number is looked up.
+        const std::string what = e.what();
+        const auto open = what.find('\''), close = what.rfind('\'');
+        const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+        auto [line, col] = lineColumn(text, number.empty() ? 0 : text.find(number));
+        throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                         ": JSON number out of range: " + (number.empty() ? what : number) +
+                         " (numbers must fit a double)");
     }
 }
 
@@ -182,56 +206,49 @@ Dict Dict::replaced(Json value) const {
 const Json& Dict::node() const { return (*root_)[pointer_]; }
 
 void Dict::applyOverride(const std::string& assignment) {
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0)
-        throw InputError("--set " + assignment + ": expected KEY=VALUE (e.g. mesh.blocks.0.cells=[64,64,1])");
-    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-    Json value;
-    try {
-        value = Json::parse(text);
-    } catch (const Json::parse_error&) {
-        // A bare word such as CICSAM is meant as a string.
-        if (text.find_first_of("[]{}\",") != std::string::npos)
-            throw InputError("--set " + key + ": VALUE is not valid JSON: " + text);
-        value = text;
-    }
-    const auto parts = splitPath(key);
-    if (parts.empty()) throw InputError("--set " + assignment + ": empty key");
+    const Override o = parseOverride(assignment);
+    const std::string& key = o.assignment;
     Json* n = &(*root_)[pointer_];
     std::string walked;
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        const std::string& p = parts[i];
-        const bool last = i + 1 == parts.size();
+    for (std::size_t i = 0; i < o.parts.size(); ++i) {
+        const std::string& p = o.parts[i].name;
+        const bool last = i + 1 == o.parts.size();
+        const std::string here = walked.empty() ? "the root of " + where() : walked;
         if (n->is_array()) {
-            if (!isIndex(p))
-                throw InputError("--set " + key + ": " + (walked.empty() ? "the root" : walked) +
-                                 " is an array; expected an index, found \"" + p + "\"");
-            const std::size_t idx = std::stoul(p);
+            std::size_t idx = 0;
+            if (!isIndex(p) || !toIndex(p, idx))
+                throw InputError("--set " + key + ": " + here + " is an array; expected an index, found "" + p + """);
             if (idx > n->size() || (!last && idx == n->size()))
-                throw InputError("--set " + key + ": index " + p + " is out of range for " + walked + " (size " +
+                throw InputError("--set " + key + ": index " + p + " is out of range for " + here + " (size " +
                                  std::to_string(n->size()) + ")");
             if (idx == n->size()) n->push_back(Json());
             n = &(*n)[idx];
         } else if (n->is_object()) {
+            if (o.parts[i].bracket)
+                throw InputError("--set " + key + ": " + here + " is an object, not an array; [" + p +
+                                 "] indexes an array");
             if (!last && !n->contains(p)) {
                 std::vector<std::string> names;
                 for (const auto& [k, v] : n->items()) names.push_back(k);
-                throw InputError("--set " + key + ": no key \"" + p + "\" in " + (walked.empty() ? "case.json" : walked) +
-                                 ";" + didYouMean(p, names));
+                throw InputError("--set " + key + ": no key \"" + p + "\" in " +
+                                 (walked.empty() ? std::filesystem::path(file_).filename().string() : walked) + ";" +
+                                 didYouMean(p, names));
             }
             n = &(*n)[p];
         } else {
-            throw InputError("--set " + key + ": " + walked + " is " + typeName(*n) + ", not an object or array");
+            throw InputError("--set " + key + ": " + here + " is " + typeName(*n) + ", not an object or array");
         }
         walked = joinPath(walked, p);
     }
-    *n = value;
+    *n = o.value;
+    notes_->overrides.emplace_back(joinPath(path_, walked), key);
 }
 
 bool Dict::has(const std::string& key) const {
     const Json& n = node();
     if (n.is_object()) return n.contains(key);
-    if (n.is_array() && isIndex(key)) return std::stoul(key) < n.size();
+    std::size_t idx = 0;
+    if (n.is_array() && isIndex(key)) return toIndex(key, idx) && idx < n.size();
     return false;
 }
 
@@ -297,8 +314,8 @@ Dict Dict::validated(const ParamSpec& spec, const std::string& what) const {
         const Param* p = spec.find(k);
         if (!p) {
             if (spec.acceptsAnyKey()) continue;
-            fail("unknown key \"" + k + "\" for " + what + ";" + didYouMean(k, spec.names()) +
-                 "\n  valid keys: " + joinNames(spec.names()));
+            throw InputError(whereFrom(path_, path(k)) + ": unknown key \"" + k + "\" for " + what + ";" +
+                             didYouMean(k, spec.names()) + "\n  valid keys: " + joinNames(spec.names()));
         }
         if (!matches(v, p->type))
             fail("expected " + describe(p->type) + (p->unit.empty() ? "" : " [" + p->unit + "]") + ", found " + show(v),
@@ -324,10 +341,14 @@ Dict Dict::validated(const ParamSpec& spec, const std::string& what) const {
 
 std::string Dict::path(const std::string& key) const { return joinPath(path_, key); }
 
-std::string Dict::where(const std::string& key) const {
-    const std::string p = path(key);
-    const std::string name = std::filesystem::path(file_).filename().string();
-    return p.empty() ? name : name + ": " + p;
+std::string Dict::where(const std::string& key) const { return whereFrom(path(key), path(key)); }
+
+std::string Dict::whereFrom(const std::string& shown, const std::string& origin) const {
+    std::string from = std::filesystem::path(file_).filename().string();
+    const auto& set = notes_->overrides;
+    const auto it = std::find_if(set.rbegin(), set.rend(), [&](const auto& o) { return covers(o.first, origin); });
+    if (it != set.rend()) from = "--set " + it->second;
+    return shown.empty() ? from : from + ": " + shown;
 }
 
 void Dict::fail(const std::string& message, const std::string& key) const {

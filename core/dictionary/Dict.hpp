@@ -16,18 +16,22 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace numels::dictionary {
 
-/// Lines worth keeping in the log: the defaults that were filled in.
+/// What is worth keeping in the log: the defaults that were filled in, and
+/// the --set overrides applied (errors in their values name them).
 struct Notes {
     std::vector<std::string> lines;
+    /// Key path (as path() spells it, e.g. mesh.blocks[0].cells) and the KEY=VALUE given.
+    std::vector<std::pair<std::string, std::string>> overrides;
 };
 
 class NUMELS_API Dict {
 public:
-    /// Parse a JSON file; a syntax error names file:line:column.
+    /// Parse a JSON file (// and /* */ comments allowed); a syntax error names file:line:column.
     static Dict readFile(const std::filesystem::path& file);
     /// Parse JSON text (`file` is only used in messages).
     static Dict parse(const std::string& text, const std::string& file);
@@ -40,6 +44,8 @@ public:
 
     /// Apply `--set key.path=VALUE` to the whole dictionary (VALUE is JSON;
     /// a bare word is taken as a string). Array indices as `a.0.b` or `a[0].b`.
+    /// A malformed KEY or VALUE is an error (dictionary/Override.hpp); errors
+    /// later found in the value say "--set KEY=VALUE" instead of the file.
     void applyOverride(const std::string& assignment);
 
     bool has(const std::string& key) const;
@@ -70,7 +76,8 @@ public:
     /// `what` names the thing in messages (e.g. "block mesh").
     Dict validated(const ParamSpec& spec, const std::string& what) const;
 
-    /// "case.json: mesh.blocks[0].cells" (this node, or a key below it).
+    /// "case.json: mesh.blocks[0].cells" (this node, or a key below it);
+    /// "--set KEY=VALUE: mesh.blocks[0].cells" where that override set it.
     std::string where(const std::string& key = "") const;
     std::string path(const std::string& key = "") const;
     const std::string& file() const { return file_; }
@@ -88,6 +95,8 @@ private:
     const nlohmann::json& node() const;
     const nlohmann::json& child(const std::string& key) const;
     Dict childDict(const std::string& key) const;
+    /// Where `shown` is, said from the origin of `origin` (the file, or the --set that wrote it).
+    std::string whereFrom(const std::string& shown, const std::string& origin) const;
 
     std::shared_ptr<nlohmann::json> root_;
     nlohmann::json::json_pointer pointer_;

@@ -12,15 +12,18 @@ endfunction()
 add_test(NAME errors.baseCaseIsValid COMMAND ${numels} check ${base})
 set_tests_properties(errors.baseCaseIsValid PROPERTIES LABELS "errors;quick" PASS_REGULAR_EXPRESSION "Case OK")
 
+add_test(NAME errors.commentsInCaseJson COMMAND ${numels} check ${CMAKE_CURRENT_SOURCE_DIR}/commentedCase)
+set_tests_properties(errors.commentsInCaseJson PROPERTIES LABELS "errors;quick" PASS_REGULAR_EXPRESSION "Case OK")
+
 numels_error_test(misspeltScheme "unknown scheme \"cicsam\" for alpha; did you mean \"CICSAM\"\\? \\(names are case-sensitive\\)"
                   check ${base} --set schemes.convection.alpha=cicsam)
 numels_error_test(misspeltSchemeListsValidNames "valid vof names: CICSAM, HRIC"
                   check ${base} --set schemes.convection.alpha=CISCAM)
-numels_error_test(misspeltKey "case.json: time: unknown key \"endTme\" for time; did you mean \"endTime\""
+numels_error_test(misspeltKey "--set time.endTme=1: time: unknown key \"endTme\" for time; did you mean \"endTime\""
                   check ${base} --set time.endTme=1)
 numels_error_test(misspeltPluginParameter "unknown key \"kGama\" for CICSAM; did you mean \"kGamma\""
                   check ${base} "--set=schemes.convection.alpha={\"type\":\"CICSAM\",\"kGama\":1}")
-numels_error_test(wrongType "case.json: time.endTime: expected number \\[s\\], found \"soon\""
+numels_error_test(wrongType "--set time.endTime=\"soon\": time.endTime: expected number \\[s\\], found \"soon\""
                   check ${base} "--set=time.endTime=\"soon\"")
 numels_error_test(missingRequiredKey "time: missing required key \"writeInterval\""
                   check ${base} "--set=time={\"endTime\":1,\"deltaT\":0.1}")
@@ -40,8 +43,18 @@ numels_error_test(unknownMeshSource "unknown meshSource \"blok\"; did you mean \
                   check ${base} --set mesh.type=blok)
 numels_error_test(missingPlugin "plugin .*libnumels_rudder.so: no such file"
                   check ${base} "--set=plugins=[\"libnumels_rudder.so\"]")
-numels_error_test(badOverridePath "--set tiem.endTime: no key \"tiem\" in case.json; did you mean \"time\""
+numels_error_test(badOverridePath "--set tiem.endTime=1: no key \"tiem\" in case.json; did you mean \"time\""
                   check ${base} --set tiem.endTime=1)
+numels_error_test(setDoubleDot "--set time\\.\\.endTime=1: malformed KEY \"time\\.\\.endTime\": two dots"
+                  check ${base} --set time..endTime=1)
+numels_error_test(setIndexThenName "--set mesh\\.blocks\\[0\\]cells=\\[4,4,1\\]: malformed KEY .*after \\[0\\]"
+                  check ${base} --set "mesh.blocks[0]cells=[4,4,1]")
+numels_error_test(setTrailingDot "--set time\\.=1: malformed KEY \"time\\.\": it ends with a dot" check ${base} --set time.=1)
+numels_error_test(setEmptyKey "--set =1: malformed KEY \"\": the key is empty" check ${base} --set =1)
+numels_error_test(setLeadingPoint "--set time\\.deltaT=\\.5: VALUE \\.5 is not a JSON number; write 0\\.5"
+                  check ${base} --set time.deltaT=.5)
+numels_error_test(setNegativeLeadingPoint "VALUE -\\.5 is not a JSON number; write -0\\.5"
+                  check ${base} --set time.deltaT=-.5)
 numels_error_test(unknownModel "unknown model \"incompresible\"" check ${base} --set physics.model=incompresible)
 numels_error_test(unknownFamily "unknown family \"convecton\"; did you mean \"convection\"" list convecton)
 numels_error_test(unknownCommand "unknown command \"rnu\"" rnu ${base})
@@ -52,3 +65,4 @@ numels_error_test(misspeltPreconditioner "did you mean \"DIC\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=solvers.p={\"type\":\"pcg\",\"preconditioner\":\"dic\"}")
 numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you mean \"overRelaxed\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set schemes.nonOrthogonalCorrection=overrelaxed)
+

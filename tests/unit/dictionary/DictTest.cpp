@@ -59,6 +59,24 @@ TEST(Dict, SyntaxErrorGivesFileLineAndColumn) {
     EXPECT_THAT(msg, HasSubstr("JSON syntax error"));
 }
 
+TEST(Dict, CommentsAreAllowed) {
+    const Dict d = Dict::parse("// a case\n{\n  /* the end */ \"endTime\": 2, // s\n  \"n\": 1\n}\n", "case.json");
+    EXPECT_DOUBLE_EQ(d.get<double>("endTime"), 2.0);
+    EXPECT_EQ(d.get<int>("n"), 1);
+}
+
+TEST(Dict, SyntaxErrorAfterCommentsKeepsLineAndColumn) {
+    const std::string msg =
+        errorOf([] { Dict::parse("{\n  // one\n  /* two\n  three */\n  \"a\": 1\n  \"b\": 2\n}", "case.json"); });
+    EXPECT_THAT(msg, HasSubstr("case.json:6:5: JSON syntax error"));
+    EXPECT_THAT(errorOf([] { Dict::parse("{\"a\": 1 /* open", "case.json"); }), HasSubstr("case.json:1:"));
+}
+
+TEST(Dict, NumberOutOfRangeIsAnInputErrorWithItsPlace) {
+    const std::string msg = errorOf([] { Dict::parse("{\n  \"a\": 1,\n  \"b\": 1e999\n}", "case.json"); });
+    EXPECT_THAT(msg, HasSubstr("case.json:3:8: JSON number out of range: 1e999"));
+}
+
 TEST(Dict, MissingFileIsAnInputError) {
     const std::string msg = errorOf([] { Dict::readFile("/nonexistent/case.json"); });
     EXPECT_THAT(msg, HasSubstr("/nonexistent/case.json: cannot open"));
