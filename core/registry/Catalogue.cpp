@@ -14,4 +14,11 @@ void Catalogue::addFamily(const std::string& family, const std::string& variant,
     f.variants[variant] = std::move(lister);
 }
 
+void Catalogue::rollback(std::size_t size) {
+    while (journal_.size() > size) {
+        if (journal_.back().undo) journal_.back().undo();
+        journal_.pop_back();
+    }
+}
+
 }  // namespace numels::registry

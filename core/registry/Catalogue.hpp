@@ -2,7 +2,8 @@
 // The non-template side of the registries, one object in libnumels_core:
 // which families exist (for `numels list`), and a journal of every
 // registration (which library added which name), so the plugin loader can
-// report duplicates and libraries that register nothing.
+// report duplicates and libraries that register nothing, and take back what a
+// rejected library registered.
 #include "Export.hpp"
 #include "dictionary/ParamSpec.hpp"
 
@@ -25,6 +26,7 @@ struct Registration {
     std::string name;
     std::string library;
     std::string duplicateOf;  ///< library that had the name first, "" if none
+    std::function<void()> undo;  ///< removes the entry again (none for a duplicate, which was not added)
 };
 
 class NUMELS_API Catalogue {
@@ -43,6 +45,9 @@ public:
 
     void record(Registration r) { journal_.push_back(std::move(r)); }
     const std::vector<Registration>& journal() const { return journal_; }
+    /// Removes every entry registered after the journal had `size` records,
+    /// newest first, and forgets those records (a rejected plugin leaves nothing).
+    void rollback(std::size_t size);
 
     /// The library whose static registrars are running (set by the loader).
     const std::string& currentLibrary() const { return current_; }

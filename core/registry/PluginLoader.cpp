@@ -38,7 +38,19 @@ void PluginLoader::loadSearchPath(const char* folders) {
     std::size_t begin = 0;
     while (begin <= list.size()) {
         const std::size_t end = std::min(list.find(':', begin), list.size());
-        if (end > begin) loadFolder(list.substr(begin, end - begin));
+        if (end > begin) {
+            const std::filesystem::path folder = list.substr(begin, end - begin);
+            std::error_code ec;
+            const auto status = std::filesystem::status(folder, ec);
+            if (!std::filesystem::exists(status))
+                throw InputError("NUMELS_PLUGIN_PATH: " + folder.string() + " does not exist (the list is \"" + list +
+                                 "\", folders separated by \":\")");
+            if (!std::filesystem::is_directory(status))
+                throw InputError("NUMELS_PLUGIN_PATH: " + folder.string() +
+                                 " is a file, not a folder (NUMELS_PLUGIN_PATH lists folders of libnumels_*.so; "
+                                 "load a single library with \"plugins\" in case.json)");
+            loadFolder(folder);
+        }
         begin = end + 1;
     }
 }
@@ -47,33 +59,41 @@ void PluginLoader::load(const std::filesystem::path& library, const std::filesys
     std::filesystem::path path = library.is_absolute() || base.empty() ? library : base / library;
     if (!std::filesystem::exists(path)) throw InputError("plugin " + path.string() + ": no such file");
     path = std::filesystem::canonical(path);
-    if (!seen_.insert(path).second) return;
+    if (const auto it = rejected_.find(path); it != rejected_.end()) throw InputError(it->second);
+    if (seen_.count(path)) return;
 
+    // A rejected library leaves no entries behind: its registrars have run by
+    // the time it can be checked, so what it added is taken back.
     Catalogue& catalogue = Catalogue::instance();
     const std::size_t before = catalogue.journal().size();
+    auto reject = [&](const std::string& why) {
+        catalogue.rollback(before);
+        const std::string message = "plugin " + path.string() + ": " + why;
+        rejected_.emplace(path, message);
+        throw InputError(message);
+    };
     catalogue.setCurrentLibrary(path.filename().string());
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     catalogue.setCurrentLibrary("(linked in)");
-    if (!handle) throw InputError("plugin " + path.string() + ": cannot load: " + dlerror());
+    if (!handle) reject(std::string("cannot load: ") + dlerror());
 
     using ManifestFn = const PluginManifest* (*)();
     auto manifestFn = reinterpret_cast<ManifestFn>(dlsym(handle, "numels_plugin_manifest_v1"));
-    if (!manifestFn)
-        throw InputError("plugin " + path.string() +
-                         ": not a numels plugin (no numels_plugin_manifest_v1; build it with numels_add_plugin)");
+    if (!manifestFn) reject("not a numels plugin (no numels_plugin_manifest_v1; build it with numels_add_plugin)");
     const PluginManifest* manifest = manifestFn();
+    if (!manifest) reject("its numels_plugin_manifest_v1() returns no manifest");
     if (manifest->abiVersion != pluginAbiVersion)
-        throw InputError("plugin " + path.string() + ": built for plugin ABI " + std::to_string(manifest->abiVersion) +
-                         ", this numels has ABI " + std::to_string(pluginAbiVersion) + "; rebuild the plugin");
+        reject("built for plugin ABI " + std::to_string(manifest->abiVersion) + ", this numels has ABI " +
+               std::to_string(pluginAbiVersion) + "; rebuild the plugin");
 
     const auto& journal = catalogue.journal();
-    if (journal.size() == before) throw InputError("plugin " + path.string() + ": registers nothing");
+    if (journal.size() == before) reject("registers nothing");
     for (std::size_t i = before; i < journal.size(); ++i) {
         const Registration& r = journal[i];
         if (!r.duplicateOf.empty())
-            throw InputError("plugin " + path.string() + ": " + r.family + " \"" + r.name + "\" is registered twice: by " +
-                             r.duplicateOf + " and by " + r.library);
+            reject(r.family + " \"" + r.name + "\" is registered twice: by " + r.duplicateOf + " and by " + r.library);
     }
+    seen_.insert(path);
     loaded_.push_back(path.string());
 }
 

@@ -33,11 +33,12 @@ template <class Base> Registry<Base>::Registry() {
 }
 
 template <class Base> void Registry<Base>::add(std::string name, Entry entry) {
-    Registration r{std::string(Base::family), name, entry.library, ""};
+    Registration r{std::string(Base::family), name, entry.library, "", {}};
     const auto it = entries_.find(name);
     if (it != entries_.end()) {
         r.duplicateOf = it->second.library;
     } else {
+        r.undo = [this, name] { entries_.erase(name); };
         entries_.emplace(std::move(name), std::move(entry));
     }
     Catalogue::instance().record(std::move(r));

@@ -66,3 +66,9 @@ numels_error_test(misspeltPreconditioner "did you mean \"DIC\""
 numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you mean \"overRelaxed\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set schemes.nonOrthogonalCorrection=overrelaxed)
 
+
+# Input that names the wrong thing gets told what it should be.
+numels_error_test(pluginPathNotAFolder "NUMELS_PLUGIN_PATH: .*/case.json is a file, not a folder" list)
+set_tests_properties(errors.pluginPathNotAFolder PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=${base}/case.json")
+numels_error_test(pluginPathMissing "NUMELS_PLUGIN_PATH: /nonexistent/numels does not exist" list)
+set_tests_properties(errors.pluginPathMissing PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=/nonexistent/numels")

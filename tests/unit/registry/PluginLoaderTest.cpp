@@ -2,6 +2,9 @@
 
 #include "InputError.hpp"
 #include "fields/PatchField.hpp"
+#include "mesh/MeshSource.hpp"
+#include "registry/Catalogue.hpp"
+#include "registry/PluginManifest.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -18,6 +21,7 @@ using testing::HasSubstr;
 namespace fs = std::filesystem;
 
 const fs::path pluginDir = NUMELS_PLUGIN_DIR;
+const fs::path testPluginDir = NUMELS_TEST_PLUGIN_DIR;
 
 std::string errorOf(const std::function<void()>& f) {
     try {
@@ -70,6 +74,56 @@ TEST(PluginLoader, FileThatIsNotALibraryQuotesDlerror) {
     registry::PluginLoader loader;
     EXPECT_THAT(errorOf([&] { loader.load(bogus); }), HasSubstr("cannot load"));
     fs::remove_all(bogus.parent_path());
+}
+
+using MeshSources = registry::Registry<mesh::MeshSource>;
+
+bool journalMentions(const std::string& library) {
+    for (const auto& r : registry::Catalogue::instance().journal())
+        if (r.library == library) return true;
+    return false;
+}
+
+TEST(PluginLoader, AbiMismatchIsRejectedAndLeavesNoEntry) {
+    registry::PluginLoader loader;
+    const fs::path lib = testPluginDir / "libnumels_testAbiMismatch.so";
+    const std::string msg = errorOf([&] { loader.load(lib); });
+    EXPECT_THAT(msg, HasSubstr("built for plugin ABI " + std::to_string(pluginAbiVersion + 1)));
+    EXPECT_FALSE(MeshSources::instance().has("testAbiMismatch"));
+    EXPECT_FALSE(journalMentions("libnumels_testAbiMismatch.so"));
+    EXPECT_TRUE(loader.loaded().empty());
+    // A second attempt gives the same error, not "registers nothing".
+    EXPECT_EQ(errorOf([&] { loader.load(lib); }), msg);
+}
+
+TEST(PluginLoader, DuplicateNameRejectsTheWholeLibrary) {
+    registry::PluginLoader loader;
+    loader.load(pluginDir / "libnumels_mesh.so");
+    const std::string msg = errorOf([&] { loader.load(testPluginDir / "libnumels_testDuplicate.so"); });
+    EXPECT_THAT(msg, HasSubstr("meshSource \"block\" is registered twice: by libnumels_mesh.so and by "
+                               "libnumels_testDuplicate.so"));
+    EXPECT_FALSE(MeshSources::instance().has("testOnlyHere"));
+    const Dict where = Dict::parse("{}", "case.json");
+    EXPECT_EQ(MeshSources::instance().entry("block", where).library, "libnumels_mesh.so");
+    EXPECT_FALSE(journalMentions("libnumels_testDuplicate.so"));
+    EXPECT_EQ(loader.loaded().size(), 1u);
+}
+
+TEST(PluginLoader, LibraryThatRegistersNothingIsAnError) {
+    registry::PluginLoader loader;
+    EXPECT_THAT(errorOf([&] { loader.load(testPluginDir / "libnumels_testNothing.so"); }),
+                HasSubstr("libnumels_testNothing.so: registers nothing"));
+    EXPECT_TRUE(loader.loaded().empty());
+}
+
+TEST(PluginLoader, SearchPathEntryThatIsMissingOrAFileSaysSo) {
+    registry::PluginLoader loader;
+    EXPECT_THAT(errorOf([&] { loader.loadSearchPath("/nonexistent/numels/plugins"); }),
+                HasSubstr("NUMELS_PLUGIN_PATH: /nonexistent/numels/plugins does not exist"));
+    const std::string file = (pluginDir / "libnumels_boundary.so").string();
+    const std::string msg = errorOf([&] { loader.loadSearchPath((pluginDir.string() + ":" + file).c_str()); });
+    EXPECT_THAT(msg, HasSubstr("NUMELS_PLUGIN_PATH: " + file + " is a file, not a folder"));
+    EXPECT_THAT(msg, testing::Not(HasSubstr("installed completely")));
 }
 
 }  // namespace
