@@ -2,8 +2,10 @@
 
 #include "InputError.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -213,6 +215,8 @@ void FoamFile::readHeader() {
         } else if (key == "class") {
             class_ = value;
             classLine_ = keyLine;
+        } else if (key == "note") {
+            note_ = value;
         } else if (key == "arch") {
             arch = value;
             archLine = keyLine;
@@ -236,6 +240,33 @@ void FoamFile::readHeader() {
         failAt(archLine, "expected scalar=32 or scalar=64 in arch \"" + arch + "\"");
 }
 
+long long FoamFile::noteCount(const std::string& key) const {
+    const std::string tag = key + ":";
+    const auto at = note_.find(tag);
+    if (at == std::string::npos) return -1;
+    long long v = -1;
+    const char* first = note_.data() + at + tag.size();
+    const auto [end, ec] = std::from_chars(first, note_.data() + note_.size(), v);
+    return ec == std::errc() && v >= 0 ? v : -1;
+}
+
+void FoamFile::requireRoom(long long n, std::size_t bytes, const std::string& what, int line) const {
+    const std::size_t left = text_.size() - std::min(pos_, text_.size());
+    if (n > 0 && static_cast<unsigned long long>(n) > left / bytes)
+        failAt(line, what + " claims " + std::to_string(n) + " entries, but the " + std::to_string(left) +
+                         " bytes left in the file hold at most " + std::to_string(left / bytes));
+}
+
+void FoamFile::checkLabel(long long v, const ListBounds& b, const std::string& what, long long i) const {
+    if (v >= b.minLabel && v <= b.maxLabel) return;
+    std::string range = v < b.minLabel ? (b.minLabel == 0 ? "a negative " + b.labelMeaning
+                                                          : "below " + std::to_string(b.minLabel))
+                                       : "out of range; the largest " + b.labelMeaning + " is " +
+                                             std::to_string(b.maxLabel);
+    if (v > b.maxLabel && !b.maxLabelReason.empty()) range += " (" + b.maxLabelReason + ")";
+    fail("entry " + std::to_string(i) + " of " + what + " is " + std::to_string(v) + ", " + range);
+}
+
 void FoamFile::requireClass(const std::vector<std::string>& expected) const {
     if (class_.empty()) return;
     for (const auto& c : expected)
@@ -253,28 +284,29 @@ template <class T> T FoamFile::readRaw(std::size_t bytes, const std::string& wha
     return v;
 }
 
-std::vector<Index> FoamFile::readRawLabels(std::size_t n, const std::string& what) {
-    if (pos_ + n * labelBytes_ > text_.size()) fail("binary data of " + what + " ends early");
+std::vector<Index> FoamFile::readRawLabels(std::size_t n, const std::string& what, const ListBounds& bounds) {
+    requireRoom(static_cast<long long>(n), labelBytes_, "the binary data of " + what, line_);
     std::vector<Index> out(n);
     for (std::size_t i = 0; i < n; ++i) {
         const long long v = labelBytes_ == 4 ? readRaw<std::int32_t>(4, what) : readRaw<std::int64_t>(8, what);
-        if (v > std::numeric_limits<Index>::max() || v < std::numeric_limits<Index>::min())
-            fail(what + ": label " + std::to_string(v) + " is too large for the mesh index type");
+        checkLabel(v, bounds, what, static_cast<long long>(i));
         out[i] = static_cast<Index>(v);
     }
     return out;
 }
 
-std::vector<Index> FoamFile::readLabelList(const std::string& what) {
+std::vector<Index> FoamFile::readLabelList(const std::string& what, const ListBounds& bounds) {
     const long long n = readListSize(what);
+    const int sizeLine = listLine_;
+    if (n > bounds.maxSize && bounds.maxSize >= 0)
+        failAt(sizeLine, what + " holds " + std::to_string(n) + " entries, but " + bounds.maxSizeReason);
     std::vector<Index> out;
     // The message is only built on failure: lists have millions of entries.
     auto label = [&](std::size_t i) {
         long long v = 0;
         if (!tryLabel(v))
             fail("expected a label (entry " + std::to_string(i) + " of " + what + "), found " + found());
-        if (v > std::numeric_limits<Index>::max() || v < std::numeric_limits<Index>::min())
-            fail("label " + std::to_string(v) + " is too large for the mesh index type");
+        checkLabel(v, bounds, what, static_cast<long long>(i));
         return static_cast<Index>(v);
     };
     if (n < 0) {
@@ -282,11 +314,18 @@ std::vector<Index> FoamFile::readLabelList(const std::string& what) {
         while (peek() != ')') {
             if (peek() == '\0') fail("list " + what + " is not closed by \")\"");
             out.push_back(label(out.size()));
+            if (bounds.maxSize >= 0 && static_cast<long long>(out.size()) > bounds.maxSize)
+                failAt(sizeLine, what + " holds more than " + std::to_string(bounds.maxSize) + " entries, but " +
+                                     bounds.maxSizeReason);
         }
         ++pos_;
         return out;
     }
     if (peek() == '{') {
+        // N{a}: no file size bounds N; without ListBounds, at most one entry a byte of the file.
+        if (bounds.maxSize < 0 && static_cast<unsigned long long>(n) > text_.size())
+            failAt(sizeLine, "the uniform list " + what + " claims " + std::to_string(n) + " entries, more than its " +
+                                 std::to_string(text_.size()) + "-byte file can mean");
         ++pos_;
         out.assign(static_cast<std::size_t>(n), label(0));
         expect('}', "\"}\" after the value of a uniform list");
@@ -294,8 +333,9 @@ std::vector<Index> FoamFile::readLabelList(const std::string& what) {
     }
     ++pos_;
     if (binary_) {
-        out = readRawLabels(static_cast<std::size_t>(n), what);
+        out = readRawLabels(static_cast<std::size_t>(n), what, bounds);
     } else {
+        requireRoom(n, 2, what, sizeLine);  // a digit and a blank (or the closing ")") an entry
         out.reserve(static_cast<std::size_t>(n));
         for (long long i = 0; i < n; ++i) out.push_back(label(static_cast<std::size_t>(i)));
     }
@@ -307,8 +347,16 @@ std::vector<Index> FoamFile::readLabelList(const std::string& what) {
 
 std::vector<Vec3> FoamFile::readVectorList(const std::string& what) {
     const long long n = readListSize(what);
+    const int sizeLine = listLine_;
     if (n < 0) fail("expected the size of " + what + " before its \"(\"");
     std::vector<Vec3> out;
+    auto finite = [&](const Vec3& x, long long i) {
+        for (int d = 0; d < 3; ++d)
+            if (!std::isfinite(x[d]))
+                fail("entry " + std::to_string(i) + " of " + what + " has component " + std::to_string(d) + " = " +
+                     std::to_string(x[d]) + "; expected a finite number");
+        return x;
+    };
     auto vector = [&](long long i) {
         auto entry = [&] { return "entry " + std::to_string(i) + " of " + what; };
         Vec3 x;
@@ -318,22 +366,26 @@ std::vector<Vec3> FoamFile::readVectorList(const std::string& what) {
             if (!tryScalar(x[d])) fail("expected a number (" + entry() + "), found " + found());
         if (peek() != ')') fail("expected \")\" after the 3 components of " + entry() + ", found " + found());
         ++pos_;
-        return x;
+        return finite(x, i);
     };
     if (peek() == '{') {
+        if (static_cast<unsigned long long>(n) > text_.size())
+            failAt(sizeLine, "the uniform list " + what + " claims " + std::to_string(n) + " entries, more than its " +
+                                 std::to_string(text_.size()) + "-byte file can mean");
         ++pos_;
         out.assign(static_cast<std::size_t>(n), vector(0));
         expect('}', "\"}\" after the value of a uniform list");
         return out;
     }
     ++pos_;
+    requireRoom(n, binary_ ? 3 * static_cast<std::size_t>(scalarBytes_) : 7, what, sizeLine);  // "(0 0 0)"
     out.reserve(static_cast<std::size_t>(n));
     for (long long i = 0; i < n; ++i) {
         if (binary_) {
             Vec3 x;
             for (int d = 0; d < 3; ++d)
                 x[d] = scalarBytes_ == 8 ? readRaw<double>(8, what) : double(readRaw<float>(4, what));
-            out.push_back(x);
+            out.push_back(finite(x, i));
         } else {
             out.push_back(vector(i));
         }
@@ -344,12 +396,18 @@ std::vector<Vec3> FoamFile::readVectorList(const std::string& what) {
     return out;
 }
 
-CompactList FoamFile::readFaces() {
+CompactList FoamFile::readFaces(long long nPoints) {
+    ListBounds points;
+    points.maxLabel = nPoints - 1;
+    points.labelMeaning = "point label";
+    points.maxLabelReason = "points holds " + std::to_string(nPoints) + " points";
     CompactList faces;
     if (class_ == "faceCompactList") {
         const int offsetLine = line_;
-        const std::vector<Index> offsets = readLabelList("face offsets");
-        const std::vector<Index> items = readLabelList("face point labels");
+        ListBounds offsetBounds;
+        offsetBounds.labelMeaning = "offset";
+        const std::vector<Index> offsets = readLabelList("face offsets", offsetBounds);
+        const std::vector<Index> items = readLabelList("face point labels", points);
         if (offsets.empty() || offsets.front() != 0)
             failAt(offsetLine, "face offsets must start with 0");
         if (offsets.back() != static_cast<Index>(items.size()))
@@ -357,7 +415,11 @@ CompactList FoamFile::readFaces() {
                                    std::to_string(items.size()) + " point labels");
         faces.reserve(offsets.size() - 1, items.size());
         for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
-            if (offsets[f + 1] < offsets[f]) failAt(offsetLine, "face offsets decrease at face " + std::to_string(f));
+            if (offsets[f + 1] < offsets[f] || offsets[f + 1] > offsets.back())
+                failAt(offsetLine, "face offsets must rise from 0 to " + std::to_string(offsets.back()) +
+                                       " (the number of point labels), but face " + std::to_string(f) +
+                                       " runs from offset " + std::to_string(offsets[f]) + " to " +
+                                       std::to_string(offsets[f + 1]));
             faces.append(std::span<const Index>(items.data() + offsets[f], offsets[f + 1] - offsets[f]));
         }
         return faces;
@@ -365,6 +427,7 @@ CompactList FoamFile::readFaces() {
     const long long n = readListSize("faces");
     if (n < 0) fail("expected the number of faces before \"(\"");
     expect('(', "\"(\"");
+    requireRoom(n, 4, "faces", listLine_);  // "0()" and a blank
     faces.reserve(static_cast<std::size_t>(n), 4 * static_cast<std::size_t>(n));
     std::vector<Index> face;
     for (long long f = 0; f < n; ++f) {
@@ -374,14 +437,14 @@ CompactList FoamFile::readFaces() {
         if (peek() != '(') fail(entry() + ": expected \"(\" after its number of points, found " + found());
         ++pos_;
         if (binary_) {
-            face = readRawLabels(static_cast<std::size_t>(m), entry());
+            face = readRawLabels(static_cast<std::size_t>(m), entry(), points);
         } else {
+            requireRoom(m, 2, entry(), line_);
             face.resize(static_cast<std::size_t>(m));
             for (long long p = 0; p < m; ++p) {
                 long long v = 0;
                 if (!tryLabel(v)) fail(entry() + ": expected a point label, found " + found());
-                if (v < 0 || v > std::numeric_limits<Index>::max())
-                    fail(entry() + ": invalid point label " + std::to_string(v));
+                checkLabel(v, points, entry(), p);
                 face[static_cast<std::size_t>(p)] = static_cast<Index>(v);
             }
         }

@@ -101,51 +101,93 @@ ParamSpec OpenFoamMesh::parameters() {
 }
 
 OpenFoamMesh::OpenFoamMesh(const MeshSourceContext& context, const Dict& dict) {
-    const std::filesystem::path path = dict.get<std::string>("path");
+    const std::string given = dict.get<std::string>("path");
+    const std::filesystem::path path = given;
     dir_ = path.is_absolute() ? path : context.caseDir / path;
     if (!std::filesystem::is_directory(dir_))
         dict.fail("no OpenFOAM mesh folder \"" + dir_.string() +
                       "\" (expected points, faces, owner, neighbour and boundary in it)",
                   "path");
+    // A case folder (or its constant/) given for the polyMesh folder.
+    if (!std::filesystem::exists(dir_ / "faces") && !std::filesystem::exists(dir_ / "faces.gz"))
+        for (const char* below : {"constant/polyMesh", "polyMesh"})
+            if (std::filesystem::is_directory(dir_ / below)) {
+                std::string hint = given;
+                while (hint.size() > 1 && hint.back() == '/') hint.pop_back();
+                dict.fail("\"" + given + "\" is not a polyMesh folder (no faces file in it), but it holds " + below +
+                              ": did you mean \"" + hint + "/" + below + "\"?",
+                          "path");
+            }
 }
 
 std::unique_ptr<PolyMesh> OpenFoamMesh::build() const { return read(dir_); }
 
+namespace {
+
+// Cell labels of owner and neighbour: the owner header's note gives nCells
+// (OpenFOAM writes it); without one, a cell has at least 4 faces and a face
+// at most 2 cells, so nCells <= nFaces / 2 bounds every label before any
+// array is sized from one.
+ListBounds cellBounds(const FoamFile& owner, Index nFaces) {
+    ListBounds b;
+    b.labelMeaning = "cell label";
+    const long long noted = owner.noteCount("nCells");
+    if (noted >= 0) {
+        b.maxLabel = noted - 1;
+        b.maxLabelReason = "the owner header's note says nCells:" + std::to_string(noted) +
+                           "; remove the note if it is stale";
+    } else {
+        b.maxLabel = nFaces / 2 - 1;
+        b.maxLabelReason = "faces holds " + std::to_string(nFaces) + " faces, and each cell needs at least 4";
+    }
+    return b;
+}
+
+// Every cell from 0 to the largest label needs at least 4 faces.
+void checkCellFaces(const FoamFile& ownerFile, const std::vector<Index>& owner, const std::vector<Index>& neighbour) {
+    Index nCells = 0;
+    for (Index c : owner) nCells = std::max(nCells, c + 1);
+    for (Index c : neighbour) nCells = std::max(nCells, c + 1);
+    std::vector<int> count(static_cast<std::size_t>(nCells), 0);
+    for (Index c : owner) ++count[c];
+    for (Index c : neighbour) ++count[c];
+    for (Index c = 0; c < nCells; ++c)
+        if (count[c] < 4)
+            ownerFile.failFile("cell " + std::to_string(c) + " has " + std::to_string(count[c]) +
+                               " faces in owner and neighbour (the largest cell label is " +
+                               std::to_string(nCells - 1) + "); every cell needs at least 4");
+}
+
+}  // namespace
+
 std::unique_ptr<PolyMesh> OpenFoamMesh::read(const std::filesystem::path& dir) {
+    // Each count is checked against the files read before it, so that nothing
+    // is sized from a label or count a corrupt file makes up.
     FoamFile pointsFile(dir / "points");
     pointsFile.requireClass({"vectorField"});
     std::vector<Vec3> points = pointsFile.readVectorList("points");
 
     FoamFile facesFile(dir / "faces");
     facesFile.requireClass({"faceList", "faceCompactList"});
-    CompactList faces = facesFile.readFaces();
-    for (Index f = 0; f < faces.size(); ++f)
-        for (Index p : faces[f])
-            if (p >= static_cast<Index>(points.size()))
-                facesFile.failFile("face " + std::to_string(f) + " refers to point " + std::to_string(p) +
-                                   ", but points holds " + std::to_string(points.size()) + " points");
+    CompactList faces = facesFile.readFaces(static_cast<long long>(points.size()));
+    const Index nFaces = faces.size();
 
     FoamFile ownerFile(dir / "owner");
     ownerFile.requireClass({"labelList"});
-    std::vector<Index> owner = ownerFile.readLabelList("owner");
-    if (static_cast<Index>(owner.size()) != faces.size())
-        ownerFile.failAt(ownerFile.listLine(), "holds " + std::to_string(owner.size()) +
-                                                   " owners, but faces holds " + std::to_string(faces.size()) +
-                                                   " faces");
+    ListBounds ownerBounds = cellBounds(ownerFile, nFaces);
+    ownerBounds.maxSize = nFaces;
+    ownerBounds.maxSizeReason = "faces holds " + std::to_string(nFaces) + " faces";
+    std::vector<Index> owner = ownerFile.readLabelList("owner", ownerBounds);
+    if (static_cast<Index>(owner.size()) != nFaces)
+        ownerFile.failAt(ownerFile.listLine(), "holds " + std::to_string(owner.size()) + " owners, but faces holds " +
+                                                   std::to_string(nFaces) + " faces");
 
     FoamFile neighbourFile(dir / "neighbour");
     neighbourFile.requireClass({"labelList"});
-    std::vector<Index> neighbour = neighbourFile.readLabelList("neighbour");
-    if (static_cast<Index>(neighbour.size()) > faces.size())
-        neighbourFile.failAt(neighbourFile.listLine(), "holds " + std::to_string(neighbour.size()) +
-                                                           " neighbours, but faces holds only " +
-                                                           std::to_string(faces.size()) + " faces");
-    for (const auto* list : {&owner, &neighbour}) {
-        const auto it = std::find_if(list->begin(), list->end(), [](Index c) { return c < 0; });
-        if (it != list->end())
-            (list == &owner ? ownerFile : neighbourFile)
-                .failFile("entry " + std::to_string(it - list->begin()) + " is a negative cell label");
-    }
+    ListBounds neighbourBounds = ownerBounds;
+    neighbourBounds.maxSizeReason = "faces holds only " + std::to_string(nFaces) + " faces";
+    std::vector<Index> neighbour = neighbourFile.readLabelList("neighbour", neighbourBounds);
+    checkCellFaces(ownerFile, owner, neighbour);
 
     FoamFile boundaryFile(dir / "boundary");
     std::vector<Patch> patches;
@@ -159,12 +201,16 @@ std::unique_ptr<PolyMesh> OpenFoamMesh::read(const std::filesystem::path& dir) {
             boundaryFile.failAt(e.line, "patch \"" + e.name + "\" starts at face " + std::to_string(e.startFace) +
                                             ", expected " + std::to_string(next) +
                                             " (patches follow the internal faces, without gaps)");
+        if (e.nFaces > nFaces - next)
+            boundaryFile.failAt(e.line, "patch \"" + e.name + "\" has " + std::to_string(e.nFaces) +
+                                            " faces, but only " + std::to_string(nFaces - next) +
+                                            " faces are left after face " + std::to_string(next));
         patches.push_back({e.name, type, next, static_cast<Index>(e.nFaces)});
         next += static_cast<Index>(e.nFaces);
     }
-    if (next != faces.size())
+    if (next != nFaces)
         boundaryFile.fail("the patches end at face " + std::to_string(next) + ", but faces holds " +
-                          std::to_string(faces.size()) + " faces");
+                          std::to_string(nFaces) + " faces");
 
     try {
         auto mesh = std::make_unique<PolyMesh>(std::move(points), std::move(faces), std::move(owner),

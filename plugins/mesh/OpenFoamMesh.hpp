@@ -7,7 +7,11 @@
 //
 //   "mesh": {"type": "openfoam", "path": "constant/polyMesh"}
 //
-// The path is relative to the case folder. nCells = max(owner, neighbour) + 1.
+// The path is relative to the case folder; a case folder given for it gets a
+// "did you mean CASE/constant/polyMesh?". nCells = max(owner, neighbour) + 1,
+// bounded by the owner header's note (nCells:N) or by nFaces / 2, and every
+// cell needs at least 4 faces; counts and labels are checked before anything
+// is sized from them (FoamFile).
 #include "mesh/MeshSource.hpp"
 
 #include <filesystem>

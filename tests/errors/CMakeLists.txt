@@ -68,6 +68,8 @@ numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you me
 
 
 # Input that names the wrong thing gets told what it should be.
+numels_error_test(openFoamCaseFolderForMesh "is not a polyMesh folder .*did you mean \".*damBreak/constant/polyMesh\"\\?"
+                  check ${base} "--set=mesh={\"type\":\"openfoam\",\"path\":\"${PROJECT_SOURCE_DIR}/tests/fixtures/mesh/damBreak\"}")
 numels_error_test(pluginPathNotAFolder "NUMELS_PLUGIN_PATH: .*/case.json is a file, not a folder" list)
 set_tests_properties(errors.pluginPathNotAFolder PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=${base}/case.json")
 numels_error_test(pluginPathMissing "NUMELS_PLUGIN_PATH: /nonexistent/numels does not exist" list)

@@ -94,7 +94,7 @@ TEST(FoamFile, ErrorsNameTheFileAndLine) {
         FoamFile f(write(tmp, "b", "FoamFile { format binary; }\n2\n(" + raw<std::int32_t>({1}) + ")"));
         f.readLabelList("owner");
     });
-    EXPECT_NE(shortBinary.find("binary data of owner ends early"), std::string::npos) << shortBinary;
+    EXPECT_NE(shortBinary.find("the binary data of owner claims 2 entries, but the 5 bytes left"), std::string::npos) << shortBinary;
 }
 
 }  // namespace

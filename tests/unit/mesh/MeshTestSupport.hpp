@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -79,6 +80,32 @@ inline std::string readText(const std::filesystem::path& file) {
 
 inline void writeText(const std::filesystem::path& file, const std::string& text) {
     std::ofstream(file, std::ios::binary) << text;
+}
+
+inline constexpr const char* polyMeshFiles[] = {"points", "faces", "owner", "neighbour", "boundary"};
+
+// A copy of a fixture's polyMesh folder in `dir`, to be spoilt by a test.
+inline std::filesystem::path copyPolyMesh(const std::string& fixtureName, const std::filesystem::path& dir) {
+    const auto to = dir / "constant" / "polyMesh";
+    std::filesystem::create_directories(to);
+    for (const char* f : polyMeshFiles)
+        std::filesystem::copy_file(fixture(fixtureName) / "constant/polyMesh" / f, to / f);
+    return to;
+}
+
+// Replaces the first occurrence of `from` in a file by `to`.
+inline void edit(const std::filesystem::path& file, const std::string& from, const std::string& to) {
+    std::string text = readText(file);
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    writeText(file, text);
+}
+
+// 1-based line of the first occurrence of `what` in a file.
+inline int lineOf(const std::filesystem::path& file, const std::string& what) {
+    const std::string text = readText(file);
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find(what), '\n'));
 }
 
 }  // namespace numels::mesh::test

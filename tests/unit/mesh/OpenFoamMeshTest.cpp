@@ -11,32 +11,6 @@
 namespace numels::mesh::test {
 namespace {
 
-constexpr const char* polyMeshFiles[] = {"points", "faces", "owner", "neighbour", "boundary"};
-
-// A copy of a fixture's polyMesh folder in `dir`, to be spoilt by a test.
-std::filesystem::path copyPolyMesh(const std::string& fixtureName, const std::filesystem::path& dir) {
-    const auto to = dir / "constant" / "polyMesh";
-    std::filesystem::create_directories(to);
-    for (const char* f : polyMeshFiles)
-        std::filesystem::copy_file(fixture(fixtureName) / "constant/polyMesh" / f, to / f);
-    return to;
-}
-
-// Replaces the first occurrence of `from` in a file by `to`.
-void edit(const std::filesystem::path& file, const std::string& from, const std::string& to) {
-    std::string text = readText(file);
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    writeText(file, text);
-}
-
-// 1-based line of the first occurrence of `what` in a file.
-int lineOf(const std::filesystem::path& file, const std::string& what) {
-    const std::string text = readText(file);
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find(what), '\n'));
-}
-
 void expectSmallPolyMesh(const PolyMesh& mesh) {
     // A unit cube (cell 0), a prism on the triangle (1,0) (2,0) (1,1) of height 1 (cell 1),
     // and on top of both a 7-faced polyhedron of height 1 sheared by 0.3 in x (cell 2).
@@ -229,7 +203,11 @@ TEST(OpenFoamMesh, OwnerCountMismatchAndBadPointLabelAreErrors) {
     const auto dir = copyPolyMesh("smallPolyMesh", tmp.path());
     edit(dir / "faces", "4(7 8 12 11)", "4(7 8 12 14)");
     const std::string label = inputErrorOf([&] { OpenFoamMesh::read(dir); });
-    EXPECT_NE(label.find("faces: face 14 refers to point 14, but points holds 14 points"), std::string::npos) << label;
+    const std::string at = (dir / "faces").string() + ":" + std::to_string(lineOf(dir / "faces", "4(7 8 12 14)"));
+    EXPECT_NE(label.find(at + ": entry 3 of face 14 of 15 is 14, out of range; the largest point label is 13 "
+                              "(points holds 14 points)"),
+              std::string::npos)
+        << label;
     edit(dir / "faces", "4(7 8 12 14)", "4(7 8 12 11)");
     edit(dir / "owner", "15\n(\n0", "14\n(");
     const std::string owner = inputErrorOf([&] { OpenFoamMesh::read(dir); });
