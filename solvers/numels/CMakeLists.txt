@@ -5,3 +5,5 @@ target_compile_options(numels PRIVATE ${NUMELS_WARNINGS})
 set_target_properties(numels PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS numels RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_dependencies(numels numels_all_plugins)
+# numels --version: the project version and the git revision at configure time.
+target_compile_definitions(numels PRIVATE NUMELS_VERSION="${PROJECT_VERSION}" NUMELS_GIT_REVISION="${NUMELS_GIT_REVISION}")

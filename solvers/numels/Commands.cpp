@@ -1,11 +1,13 @@
 #include "Commands.hpp"
 
+#include "Help.hpp"
 #include "ListCommand.hpp"
 #include "RunCommand.hpp"
 
 #include "InputError.hpp"
 #include "registry/PluginLoader.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -20,6 +22,8 @@ constexpr const char* usage =
     "  numels run CASE [--set KEY=VALUE]...    run a case (VALUE is JSON; KEY like mesh.blocks.0.cells)\n"
     "  numels check CASE [--set KEY=VALUE]...  read and validate everything, print mesh quality; solve nothing\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
+    "  numels COMMAND --help                   a command's options and exit status\n"
+    "  numels --version                        the version and git revision\n"
     "Plugins: the built-in folder, then every folder in NUMELS_PLUGIN_PATH (colon-separated),\n"
     "then the case's \"plugins\".\n";
 
@@ -48,9 +52,28 @@ CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std
 
 int dispatch(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    if (args.empty()) {
         std::cout << usage;
-        return args.empty() ? 1 : 0;
+        return 1;
+    }
+    if (args[0] == "--version") {
+        std::cout << versionText();
+        return 0;
+    }
+    // numels --help | numels help [COMMAND] | numels COMMAND ... --help: before any plugin is loaded.
+    const bool helpFirst = args[0] == "--help" || args[0] == "-h" || args[0] == "help";
+    const std::string asked = helpFirst ? (args.size() > 1 ? args[1] : "") : args[0];
+    const bool help = helpFirst || std::find(args.begin(), args.end(), "--help") != args.end() ||
+                      std::find(args.begin(), args.end(), "-h") != args.end();
+    if (help) {
+        if (asked.empty()) {
+            std::cout << usage;
+            return 0;
+        }
+        const std::string text = commandHelp(asked);
+        if (text.empty()) throw InputError("unknown command \"" + asked + "\"\n" + usage);
+        std::cout << text;
+        return 0;
     }
     const std::string command = args[0];
     args.erase(args.begin());

@@ -66,6 +66,19 @@ numels_error_test(misspeltPreconditioner "did you mean \"DIC\""
 numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you mean \"overRelaxed\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set schemes.nonOrthogonalCorrection=overrelaxed)
 
+# The command line's own answers: --version and COMMAND --help exit 0 before any case is read.
+add_test(NAME errors.version COMMAND ${numels} --version)
+set_tests_properties(errors.version PROPERTIES LABELS "errors;quick"
+                     PASS_REGULAR_EXPRESSION "^numels ${PROJECT_VERSION} \\(git [0-9a-f]+\\), plugin ABI [0-9]+")
+foreach(command run check list)
+  add_test(NAME errors.${command}Help COMMAND ${numels} ${command} --help)
+  set_tests_properties(errors.${command}Help PROPERTIES LABELS "errors;quick"
+                       PASS_REGULAR_EXPRESSION "usage: numels ${command}.*exit status:.*0 .*2 ")
+endforeach()
+add_test(NAME errors.runHelpListsRestart COMMAND ${numels} help run)
+set_tests_properties(errors.runHelpListsRestart PROPERTIES LABELS "errors;quick"
+                     PASS_REGULAR_EXPRESSION "--restart +continue from CASE/checkpoint")
+numels_error_test(helpForUnknownCommand "unknown command \"rnu\"" help rnu)
 
 # Input that names the wrong thing gets told what it should be.
 numels_error_test(openFoamCaseFolderForMesh "is not a polyMesh folder .*did you mean \".*damBreak/constant/polyMesh\"\\?"

@@ -1,0 +1,75 @@
+#include "Help.hpp"
+
+#include "registry/PluginManifest.hpp"
+
+namespace numels::cli {
+
+namespace {
+
+constexpr const char* setOption =
+    "  --set KEY=VALUE   override one entry of case.json (also --set=KEY=VALUE; repeat for more).\n"
+    "                    KEY is a key path: names joined by dots, indices as .0 or [0]\n"
+    "                    (time.endTime, mesh.blocks[0].cells). VALUE is JSON: 0.5 (not .5),\n"
+    "                    true, [64,64,1], {\"type\":\"CICSAM\"}, \"text\"; a bare word is a string.\n";
+
+constexpr const char* runHelp =
+    "usage: numels run CASE [--set KEY=VALUE]... [--restart]\n"
+    "Run a case: read and check CASE/case.json (or the .json file given), build the\n"
+    "mesh, solve to time.endTime and write CASE/output/.\n"
+    "options:\n"
+    "%SET%"
+    "  --restart         continue from CASE/checkpoint (same results as an uninterrupted run)\n"
+    "  --help            this text\n"
+    "exit status:\n"
+    "  0  the run finished\n"
+    "  2  bad input (case.json, --set, the mesh, a plugin): one message on stderr\n"
+    "  3  the run stopped (non-finite values, a linear solver that failed): the message says when\n";
+
+constexpr const char* checkHelp =
+    "usage: numels check CASE [--set KEY=VALUE]...\n"
+    "Check a case without solving: read CASE/case.json, load its plugins, validate every\n"
+    "name and key, build the mesh and print its quality, set up the solver.\n"
+    "options:\n"
+    "%SET%"
+    "  --help            this text\n"
+    "exit status:\n"
+    "  0  the case is fine (\"Case OK\")\n"
+    "  2  bad input (case.json, --set, the mesh, a plugin): one message on stderr\n"
+    "  (3, a run that stopped, comes only from numels run)\n";
+
+constexpr const char* listHelp =
+    "usage: numels list [FAMILY [NAME]]\n"
+    "List the plugins that are loaded (the built-in folder, then NUMELS_PLUGIN_PATH):\n"
+    "  numels list                every family and its names\n"
+    "  numels list FAMILY         the names of one family, a summary each and its library\n"
+    "  numels list FAMILY NAME    one plugin's parameters: key, type, default, unit, meaning\n"
+    "options:\n"
+    "  --help            this text\n"
+    "exit status:\n"
+    "  0  listed\n"
+    "  2  an unknown family or name (the message lists the valid ones), or a plugin that failed to load\n"
+    "  (3, a run that stopped, comes only from numels run)\n";
+
+std::string withSetOption(std::string text) {
+    const std::string tag = "%SET%";
+    const auto at = text.find(tag);
+    if (at != std::string::npos) text.replace(at, tag.size(), setOption);
+    return text;
+}
+
+}  // namespace
+
+std::string versionText() {
+    const std::string revision = NUMELS_GIT_REVISION;
+    return std::string("numels ") + NUMELS_VERSION + " (git " + (revision.empty() ? "unknown" : revision) +
+           "), plugin ABI " + std::to_string(pluginAbiVersion) + "\n";
+}
+
+std::string commandHelp(const std::string& command) {
+    if (command == "run") return withSetOption(runHelp);
+    if (command == "check") return withSetOption(checkHelp);
+    if (command == "list") return listHelp;
+    return "";
+}
+
+}  // namespace numels::cli
