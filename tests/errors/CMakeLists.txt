@@ -19,15 +19,18 @@ endfunction()
 add_test(NAME errors.baseCaseIsValid COMMAND ${expectSuccess} "^Case OK" ${numels} check ${base})
 set_tests_properties(errors.baseCaseIsValid PROPERTIES LABELS "errors;quick")
 
+add_test(NAME errors.commentsInCaseJson COMMAND ${numels} check ${CMAKE_CURRENT_SOURCE_DIR}/commentedCase)
+set_tests_properties(errors.commentsInCaseJson PROPERTIES LABELS "errors;quick" PASS_REGULAR_EXPRESSION "Case OK")
+
 numels_error_test(misspeltScheme "unknown scheme \"cicsam\" for alpha; did you mean \"CICSAM\"\\? \\(names are case-sensitive\\)"
                   check ${base} --set schemes.convection.alpha=cicsam)
 numels_error_test(misspeltSchemeListsValidNames "valid vof names: CICSAM, HRIC"
                   check ${base} --set schemes.convection.alpha=CISCAM)
-numels_error_test(misspeltKey "case.json: time: unknown key \"endTme\" for time; did you mean \"endTime\""
+numels_error_test(misspeltKey "--set time.endTme=1: time: unknown key \"endTme\" for time; did you mean \"endTime\""
                   check ${base} --set time.endTme=1)
 numels_error_test(misspeltPluginParameter "unknown key \"kGama\" for CICSAM; did you mean \"kGamma\""
                   check ${base} "--set=schemes.convection.alpha={\"type\":\"CICSAM\",\"kGama\":1}")
-numels_error_test(wrongType "case.json: time.endTime: expected number \\[s\\], found \"soon\""
+numels_error_test(wrongType "--set time.endTime=\"soon\": time.endTime: expected number \\[s\\], found \"soon\""
                   check ${base} "--set=time.endTime=\"soon\"")
 numels_error_test(missingRequiredKey "time: missing required key \"writeInterval\""
                   check ${base} "--set=time={\"endTime\":1,\"deltaT\":0.1}")
@@ -48,8 +51,18 @@ numels_error_test(unknownMeshSource "unknown meshSource \"blok\"; did you mean \
                   check ${base} --set mesh.type=blok)
 numels_error_test(missingPlugin "plugin .*libnumels_rudder.so: no such file"
                   check ${base} "--set=plugins=[\"libnumels_rudder.so\"]")
-numels_error_test(badOverridePath "--set tiem.endTime: no key \"tiem\" in case.json; did you mean \"time\""
+numels_error_test(badOverridePath "--set tiem.endTime=1: no key \"tiem\" in case.json; did you mean \"time\""
                   check ${base} --set tiem.endTime=1)
+numels_error_test(setDoubleDot "--set time\\.\\.endTime=1: malformed KEY \"time\\.\\.endTime\": two dots"
+                  check ${base} --set time..endTime=1)
+numels_error_test(setIndexThenName "--set mesh\\.blocks\\[0\\]cells=\\[4,4,1\\]: malformed KEY .*after \\[0\\]"
+                  check ${base} --set "mesh.blocks[0]cells=[4,4,1]")
+numels_error_test(setTrailingDot "--set time\\.=1: malformed KEY \"time\\.\": it ends with a dot" check ${base} --set time.=1)
+numels_error_test(setEmptyKey "--set =1: malformed KEY \"\": the key is empty" check ${base} --set =1)
+numels_error_test(setLeadingPoint "--set time\\.deltaT=\\.5: VALUE \\.5 is not a JSON number; write 0\\.5"
+                  check ${base} --set time.deltaT=.5)
+numels_error_test(setNegativeLeadingPoint "VALUE -\\.5 is not a JSON number; write -0\\.5"
+                  check ${base} --set time.deltaT=-.5)
 numels_error_test(unknownModel "unknown model \"incompresible\"" check ${base} --set physics.model=incompresible)
 numels_error_test(unknownFamily "unknown family \"convecton\"; did you mean \"convection\"" list convecton)
 numels_error_test(unknownCommand "unknown command \"rnu\"" rnu ${base})
@@ -81,3 +94,25 @@ add_test(NAME errors.harness.wrongOutputIsNoSuccess COMMAND ${expectSuccess} "^C
 set_tests_properties(errors.harness.exitZeroFails errors.harness.wrongStatusFails errors.harness.wrongMessageFails
                      errors.harness.errorIsNoSuccess errors.harness.wrongOutputIsNoSuccess
                      PROPERTIES WILL_FAIL TRUE LABELS "errors;quick")
+
+# The command line's own answers: --version and COMMAND --help exit 0 before any case is read.
+add_test(NAME errors.version COMMAND ${numels} --version)
+set_tests_properties(errors.version PROPERTIES LABELS "errors;quick"
+                     PASS_REGULAR_EXPRESSION "^numels ${PROJECT_VERSION} \\(git [0-9a-f]+\\), plugin ABI [0-9]+")
+foreach(command run check list)
+  add_test(NAME errors.${command}Help COMMAND ${numels} ${command} --help)
+  set_tests_properties(errors.${command}Help PROPERTIES LABELS "errors;quick"
+                       PASS_REGULAR_EXPRESSION "usage: numels ${command}.*exit status:.*0 .*2 ")
+endforeach()
+add_test(NAME errors.runHelpListsRestart COMMAND ${numels} help run)
+set_tests_properties(errors.runHelpListsRestart PROPERTIES LABELS "errors;quick"
+                     PASS_REGULAR_EXPRESSION "--restart +continue from CASE/checkpoint")
+numels_error_test(helpForUnknownCommand "unknown command \"rnu\"" help rnu)
+
+# Input that names the wrong thing gets told what it should be.
+numels_error_test(openFoamCaseFolderForMesh "is not a polyMesh folder .*did you mean \".*damBreak/constant/polyMesh\"\\?"
+                  check ${base} "--set=mesh={\"type\":\"openfoam\",\"path\":\"${PROJECT_SOURCE_DIR}/tests/fixtures/mesh/damBreak\"}")
+numels_error_test(pluginPathNotAFolder "NUMELS_PLUGIN_PATH: .*/case.json is a file, not a folder" list)
+set_tests_properties(errors.pluginPathNotAFolder PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=${base}/case.json")
+numels_error_test(pluginPathMissing "NUMELS_PLUGIN_PATH: /nonexistent/numels does not exist" list)
+set_tests_properties(errors.pluginPathMissing PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=/nonexistent/numels")
