@@ -2,6 +2,8 @@
 
 #include "mesh/CompactList.hpp"
 
+#include <cmath>
+
 namespace numels::mesh {
 
 void faceAreaAndCentre(const std::vector<Vec3>& points, std::span<const Index> face, Vec3& Sf, Vec3& Cf) {
@@ -88,10 +90,12 @@ void MeshGeometry::compute(const std::vector<Vec3>& points, const CompactList& f
     d.assign(nFaces, Vec3::Zero());
     for (Index f = 0; f < nInternal; ++f) {
         const Vec3 cNei = shift.empty() ? Vec3(C[neighbour[f]]) : Vec3(C[neighbour[f]] - shift[f]);
-        const double dOwn = Sf[f].dot(Cf[f] - C[owner[f]]);
-        const double dNei = Sf[f].dot(cNei - Cf[f]);
+        // Absolute distances from the face plane: w stays in [0, 1] when a
+        // centre lies beyond the plane (then dOwn or dNei is negative).
+        const double dOwn = std::abs(Sf[f].dot(Cf[f] - C[owner[f]]));
+        const double dNei = std::abs(Sf[f].dot(cNei - Cf[f]));
         const double sum = dOwn + dNei;
-        w[f] = std::abs(sum) > 0 ? dNei / sum : 0.5;
+        w[f] = sum > 0 ? dNei / sum : 0.5;
         d[f] = cNei - C[owner[f]];
     }
     for (Index f = nInternal; f < nFaces; ++f) d[f] = Cf[f] - C[owner[f]];

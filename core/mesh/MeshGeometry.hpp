@@ -6,6 +6,9 @@
 // neighbour centre, or owner centre to boundary face centre). A cyclic face's
 // neighbour sees the face moved by its shift: its volume, centre, d and w
 // are those of the neighbour brought next to the owner.
+// w uses the distances of the cell centres from the face plane in absolute
+// value (OpenFOAM's makeWeights): a centre beyond the plane (a non-convex or
+// badly warped cell) still gives a weight in [0, 1].
 #include "Export.hpp"
 #include "Types.hpp"
 

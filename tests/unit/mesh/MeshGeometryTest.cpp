@@ -1,4 +1,5 @@
 // Face and cell geometry (MeshGeometry) against values worked out by hand.
+#include "DartMesh.hpp"
 #include "MeshTestSupport.hpp"
 
 #include "mesh/MeshGeometry.hpp"
@@ -115,6 +116,43 @@ TEST(MeshGeometry, InterpolationWeightAndDeltaOfTwoUnequalCells) {
     EXPECT_NEAR(g.w[0], 2.0 / 3.0, tol);
     expectNear(g.d[0], Vec3(1.5, 0, 0));
     EXPECT_DOUBLE_EQ(g.w[1], 1.0);
+}
+
+TEST(MeshGeometry, InterpolationWeightStaysInZeroOneWhenACentreIsBeyondTheFace) {
+    // The dart's centre lies beyond its faces C-D and D-A (DartMesh.hpp): the
+    // signed distances d_P < 0 < d_N give d_N / (d_P + d_N) = 1.46 > 1; the
+    // absolute ones (OpenFOAM's makeWeights) 0.76.
+    const PolyMesh mesh = dartPair();
+    const auto& g = mesh.geometry();
+    for (Index f : {0, 1}) {
+        SCOPED_TRACE(f);
+        const double dOwn = g.Sf[f].dot(g.Cf[f] - g.C[0]);
+        const double dNei = g.Sf[f].dot(g.C[1] - g.Cf[f]);
+        ASSERT_LT(dOwn, 0.0);  // the owner's centre is beyond the face
+        ASSERT_GT(dNei, 0.0);
+        RecordProperty("signedWeight", std::to_string(dNei / (dOwn + dNei)));
+        RecordProperty("weight", std::to_string(g.w[f]));
+        EXPECT_GT(dNei / (dOwn + dNei), 1.4);
+        EXPECT_NEAR(g.w[f], dNei / (dNei - dOwn), tol);
+        EXPECT_GT(g.w[f], 0.7);
+        EXPECT_LT(g.w[f], 0.8);
+    }
+}
+
+TEST(MeshGeometry, InterpolationWeightOfAWarpedPairIsTheAbsoluteDistanceRatio) {
+    // Every weight of a skewed and warped pair satisfies w = |d_N| / (|d_P| + |d_N|).
+    for (double xD : {1.2, 1.5, 2.0, 2.6}) {
+        SCOPED_TRACE(xD);
+        const PolyMesh mesh = dartPair(xD);
+        const auto& g = mesh.geometry();
+        for (Index f = 0; f < mesh.nInternalFaces(); ++f) {
+            const double dOwn = std::abs(g.Sf[f].dot(g.Cf[f] - g.C[0]));
+            const double dNei = std::abs(g.Sf[f].dot(g.C[1] - g.Cf[f]));
+            EXPECT_GE(g.w[f], 0.0);
+            EXPECT_LE(g.w[f], 1.0);
+            EXPECT_NEAR(g.w[f], dNei / (dOwn + dNei), tol);
+        }
+    }
 }
 
 }  // namespace
