@@ -1,5 +1,6 @@
 #include "fields/PatchField.hpp"
 
+#include "mesh/NormalDistance.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "registry/RegistryImpl.hpp"
 
@@ -17,8 +18,7 @@ template <class T> Index PatchField<T>::faceCell(Index i) const { return mesh_.o
 template <class T> double PatchField<T>::deltaCoeff(Index i) const {
     const Index f = patch().start + i;
     const auto& g = mesh_.geometry();
-    const double nd = g.Sf[f].dot(g.d[f]) / g.magSf[f];
-    return 1.0 / std::max(nd, 1e-300);
+    return 1.0 / mesh::flooredNormalDistance(g.Sf[f], g.magSf[f], g.d[f]);
 }
 
 template <> double readValue<double>(const Dict& dict, const std::string& key) { return dict.get<double>(key); }

@@ -61,7 +61,8 @@ public:
 protected:
     /// Owner cell of face i of the patch.
     Index faceCell(Index i) const;
-    /// 1 / (n . d) for face i: the coefficient of a normal gradient.
+    /// 1 / (n . d) for face i, d = C_f - C_P: the coefficient of a normal
+    /// gradient, with n . d floored at 0.05 |d| as on internal faces (NormalDistance).
     double deltaCoeff(Index i) const;
 
     const mesh::PolyMesh& mesh_;

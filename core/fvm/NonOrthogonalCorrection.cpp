@@ -1,6 +1,7 @@
 #include "fvm/NonOrthogonalCorrection.hpp"
 
 #include "dictionary/Suggest.hpp"
+#include "mesh/NormalDistance.hpp"
 #include "mesh/PolyMesh.hpp"
 
 #include <algorithm>
@@ -9,8 +10,9 @@ namespace numels::fvm {
 
 namespace {
 constexpr const char* key = "nonOrthogonalCorrection";
-// Below this cosine (about 87 degrees) the over-relaxed coefficient is capped.
-constexpr double minCos = 0.05;
+// Below this cosine (about 87 degrees) the over-relaxed coefficient is capped;
+// boundary faces use the same floor (mesh::flooredNormalDistance).
+constexpr double minCos = mesh::minDeltaCosine;
 }  // namespace
 
 std::vector<std::string> nonOrthogonalCorrectionNames() {
@@ -63,7 +65,7 @@ NonOrthogonalSplit::NonOrthogonalSplit(const mesh::PolyMesh& mesh, NonOrthogonal
     // Same 1 / (n . d) as PatchField::deltaCoeff, so that k_b completes the
     // condition's own snGrad.
     for (Index f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) {
-        const double nd = std::max(g.Sf[f].dot(g.d[f]) / g.magSf[f], 1e-300);
+        const double nd = mesh::flooredNormalDistance(g.Sf[f], g.magSf[f], g.d[f]);
         k_[f] = g.Sf[f] - (g.magSf[f] / nd) * g.d[f];
     }
 }

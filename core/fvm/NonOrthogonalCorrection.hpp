@@ -21,7 +21,8 @@
 // so that a face near 90 degrees gives a large, finite coefficient.
 //
 // Boundary faces: a condition's gradientCoeffs use 1 / (n . d) with
-// d = C_f - C_P (PatchField::deltaCoeff), which is the over-relaxed Delta;
+// d = C_f - C_P (PatchField::deltaCoeff; n . d floored at 0.05 |d| as on
+// internal faces, mesh/NormalDistance.hpp), which is the over-relaxed Delta;
 // where the condition fixes the value (fixedValue) its snGrad is a difference
 // across d and needs k_b = S_f - |S_f| d / (n . d) times the owner gradient;
 // where it prescribes the gradient (zeroGradient) it needs none. Every method

@@ -17,6 +17,7 @@ constexpr double vSmall = 1e-300;  // OpenFOAM's VSMALL, ROOTVSMALL
 constexpr double rootVSmall = 1e-150;
 constexpr double closedThreshold = 1e-6;  // checkMesh's cell openness limit
 constexpr std::size_t maxListed = 10;     // errors listed per kind before "and N more"
+constexpr std::size_t maxWorstListed = 5;  // faces with n . d <= 0 named, the worst first
 
 // A number for a message: 6 significant digits (std::to_string would print
 // the volume of a small cell as 0.000000).
@@ -69,6 +70,53 @@ Vec3 meshDirections(const PolyMesh& mesh) {
     return solution;
 }
 
+std::string showPoint(const Vec3& x) { return "(" + show(x.x()) + ", " + show(x.y()) + ", " + show(x.z()) + ")"; }
+
+// The faces a cell centre is on or beyond: n . (C_f - C_P) <= 0 for the
+// owner, n . (C_N - C_f) <= 0 for the neighbour (their sum is n . (C_N - C_P)).
+// One error with the count, then the worst faces by n . d / |d|.
+void checkNormalDistances(const PolyMesh& mesh, QualityReport& r) {
+    const auto& g = mesh.geometry();
+    struct Bad {
+        double ratio, nd;
+        Index face, cell;
+    };
+    std::vector<Bad> bad;
+    for (Index f = 0; f < mesh.nFaces(); ++f) {
+        if (g.magSf[f] < vSmall) continue;  // reported as a zero-area face
+        const Vec3 n = g.Sf[f] / g.magSf[f];
+        const Vec3 dOwn = g.Cf[f] - g.C[mesh.owner()[f]];
+        double nd = n.dot(dOwn), magD = dOwn.norm();
+        Index cell = mesh.owner()[f];
+        if (f < mesh.nInternalFaces()) {
+            const Vec3 dNei = g.d[f] - dOwn;  // C_N - C_f, the shift of a cyclic face taken out
+            if (n.dot(dNei) < nd) {
+                nd = n.dot(dNei);
+                magD = dNei.norm();
+                cell = mesh.neighbour()[f];
+            }
+        }
+        if (nd <= 0) bad.push_back({nd / (magD + rootVSmall), nd, f, cell});
+    }
+    r.nNonPositiveNormalDistance = static_cast<Index>(bad.size());
+    if (bad.empty()) return;
+    std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.ratio < b.ratio; });
+    // One error, the faces on lines of their own below it.
+    std::string message = std::to_string(bad.size()) +
+                          " face(s) with a cell centre on or beyond the face plane (n.d <= 0: inverted, non-convex "
+                          "or badly warped cells), worst first:";
+    for (std::size_t i = 0; i < std::min(bad.size(), maxWorstListed); ++i) {
+        const Bad& b = bad[i];
+        const bool internal = b.face < mesh.nInternalFaces();
+        message += "\n    face " + std::to_string(b.face) + " at " + showPoint(g.Cf[b.face]) + " (" +
+                   (internal ? "internal" : "patch " + mesh.patches()[mesh.patchOfFace(b.face)].name) +
+                   "): n.d = " + show(b.nd) + " from the centre of cell " + std::to_string(b.cell) + " at " +
+                   showPoint(g.C[b.cell]);
+    }
+    if (bad.size() > maxWorstListed) message += "\n    ... and " + std::to_string(bad.size() - maxWorstListed) + " more";
+    r.errors.push_back(message);
+}
+
 }  // namespace
 
 QualityReport checkQuality(const PolyMesh& mesh) {
@@ -99,6 +147,7 @@ QualityReport checkQuality(const PolyMesh& mesh) {
     for (Index f = 0; f < mesh.nFaces(); ++f)
         if (g.magSf[f] < vSmall) addError(r, nZeroArea, "face " + std::to_string(f) + " has zero area");
     closeList(r, nZeroArea, "faces with zero area");
+    checkNormalDistances(mesh, r);
 
     // The boundary must be closed: its area vectors sum to zero.
     Vec3 sumBoundary = Vec3::Zero();
@@ -204,7 +253,8 @@ void printQuality(const QualityReport& r, std::ostream& out) {
         << std::setprecision(4) << "  non-orthogonality: max " << r.maxNonOrthogonality << " deg, average "
         << r.averageNonOrthogonality << " deg\n"
         << "  max skewness:    " << r.maxSkewness << '\n'
-        << "  max aspect ratio: " << r.maxAspectRatio << '\n';
+        << "  max aspect ratio: " << r.maxAspectRatio << '\n'
+        << "  faces with n.d <= 0: " << r.nNonPositiveNormalDistance << '\n';
     if (r.errors.empty()) {
         out << "Mesh OK.\n";
     } else {

@@ -1,11 +1,13 @@
 // checkQuality against OpenFOAM's checkMesh (v1912) on the two OpenFOAM
 // fixtures (figures in their README.md files), and the errors it reports.
+#include "DartMesh.hpp"
 #include "MeshTestSupport.hpp"
 
 #include "OpenFoamMesh.hpp"
 #include "mesh/MeshQuality.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 namespace numels::mesh::test {
 namespace {
@@ -77,6 +79,38 @@ TEST(MeshQuality, UnusedPointAndZeroAreaFaceAreReported) {
     const auto report = checkQuality(flat);
     EXPECT_TRUE(hasError(report, "face 0 has zero area"));
     EXPECT_TRUE(hasError(report, "cell 0 has zero volume"));
+}
+
+TEST(MeshQuality, BoundaryFacesBehindTheCellCentreAreAnErrorNamingTheWorst) {
+    // The dart's centre lies beyond its boundary faces C-D and D-A (DartMesh.hpp).
+    const auto report = checkQuality(dartCell());
+    EXPECT_EQ(report.nNonPositiveNormalDistance, 2);
+    EXPECT_TRUE(hasError(report, "2 face(s) with a cell centre on or beyond the face plane (n.d <= 0"));
+    EXPECT_TRUE(hasError(report, "face 0 at (1, 1.5, 0.5) (patch walls): n.d = -0.188202 from the centre of cell 0 at "
+                                 "(1.57917, 1, 0.5)"));
+    EXPECT_TRUE(hasError(report, "face 1 at (1, 0.5, 0.5) (patch walls)"));
+    std::ostringstream out;
+    printQuality(report, out);
+    EXPECT_NE(out.str().find("faces with n.d <= 0: 2"), std::string::npos) << out.str();
+    EXPECT_NE(out.str().find("Mesh has 1 error(s)"), std::string::npos) << out.str();
+}
+
+TEST(MeshQuality, InternalFacesBehindACellCentreAreAnError) {
+    const auto report = checkQuality(dartPair());
+    EXPECT_EQ(report.nNonPositiveNormalDistance, 2);
+    EXPECT_TRUE(hasError(report, "face 0 at (1, 1.5, 0.5) (internal): n.d = -0.188202 from the centre of cell 0"));
+    // A convex neighbourhood is fine: the dart with its reflex point pulled in.
+    const auto convexEnough = checkQuality(dartPair(1.2));
+    EXPECT_EQ(convexEnough.nNonPositiveNormalDistance, 0);
+    EXPECT_TRUE(convexEnough.errors.empty()) << convexEnough.errors.front();
+}
+
+TEST(MeshQuality, FixturesHaveNoFaceBehindACellCentre) {
+    for (const char* name : {"smallPolyMesh", "damBreak", "skewedBlocks"}) {
+        SCOPED_TRACE(name);
+        const auto report = checkQuality(*OpenFoamMesh::read(fixture(std::string(name) + "/constant/polyMesh")));
+        EXPECT_EQ(report.nNonPositiveNormalDistance, 0);
+    }
 }
 
 }  // namespace
