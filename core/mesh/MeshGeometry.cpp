@@ -41,6 +41,28 @@ void faceAreaAndCentre(const std::vector<Vec3>& points, std::span<const Index> f
     Cf = sumW > 0 ? Vec3(sumAc / sumW) : mean;
 }
 
+Vec3 faceAreaMoment(const std::vector<Vec3>& points, std::span<const Index> face) {
+    const std::size_t n = face.size();
+    if (n == 3) {
+        const Vec3& a = points[face[0]];
+        const Vec3& b = points[face[1]];
+        const Vec3& c = points[face[2]];
+        return ((a + b + c) / 3.0).cross(0.5 * (b - a).cross(c - a));
+    }
+    Vec3 mean = Vec3::Zero();
+    for (Index p : face) mean += points[p];
+    mean /= static_cast<double>(n);
+    // The triangles (a, b, mean) of faceAreaAndCentre: the neighbouring cell
+    // and the adjacent faces share every edge of them, so the moments close.
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& a = points[face[i]];
+        const Vec3& b = points[face[(i + 1) % n]];
+        sum += ((a + b + mean) / 3.0).cross(0.5 * (a - mean).cross(b - mean));
+    }
+    return sum;
+}
+
 void MeshGeometry::compute(const std::vector<Vec3>& points, const CompactList& faces, const std::vector<Index>& owner,
                            const std::vector<Index>& neighbour, Index nCells, std::span<const Index> shiftedFaces,
                            std::span<const Vec3> shifts) {
@@ -55,9 +77,11 @@ void MeshGeometry::compute(const std::vector<Vec3>& points, const CompactList& f
     Sf.assign(nFaces, Vec3::Zero());
     Cf.assign(nFaces, Vec3::Zero());
     magSf.assign(nFaces, 0.0);
+    areaMoment.assign(nFaces, Vec3::Zero());
     for (Index f = 0; f < nFaces; ++f) {
         faceAreaAndCentre(points, faces[f], Sf[f], Cf[f]);
         magSf[f] = Sf[f].norm();
+        areaMoment[f] = faceAreaMoment(points, faces[f]);
     }
 
     // Estimated cell centres: average of face centres.
