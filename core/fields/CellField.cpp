@@ -3,6 +3,8 @@
 #include "InputError.hpp"
 #include "mesh/PolyMesh.hpp"
 
+#include <stdexcept>
+
 namespace numels::fields {
 
 template <class T>
@@ -24,6 +26,16 @@ template <class T> void CellField<T>::correctBoundary() {
         if (!boundary_[p])
             throw InputError("field " + name_ + " has no condition on patch \"" + mesh_.patches()[p].name + "\"");
         boundary_[p]->evaluate(values_);
+    }
+}
+
+template <class T> void CellField<T>::correctBoundaryWithGradient(std::span<const GradientOf<T>> grad) {
+    if (grad.size() < values_.size())
+        throw std::invalid_argument("field " + name_ + ": fewer cell gradients than cells");
+    for (std::size_t p = 0; p < boundary_.size(); ++p) {
+        if (!boundary_[p])
+            throw InputError("field " + name_ + " has no condition on patch \"" + mesh_.patches()[p].name + "\"");
+        boundary_[p]->evaluateWithGradient(values_, grad);
     }
 }
 

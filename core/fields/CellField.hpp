@@ -39,6 +39,12 @@ public:
     void updateBoundary(double time);
     /// Evaluate every patch's face values from the cell values.
     void correctBoundary();
+    /// As correctBoundary(), with the cell gradients (grad: nCells values, e.g.
+    /// the last one the gradient scheme gave): zeroGradient faces then take
+    /// phi_P + grad_P . t (t the face centre's offset from the cell centre
+    /// tangential to the face), second order on non-orthogonal wall cells.
+    /// Solvers call it where schemes.nonOrthogonalCorrection is not "none".
+    void correctBoundaryWithGradient(std::span<const GradientOf<T>> grad);
     /// The value on boundary face f (global face index).
     T boundaryFaceValue(Index f) const;
 

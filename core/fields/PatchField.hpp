@@ -7,6 +7,10 @@
 //     normal gradient  snGrad  = gradInternal  * phi_P + gradBoundary
 // (component-wise for vectors). Conditions are templates over the value type
 // and register once for scalars and once for vectors (familyVariant).
+// evaluateWithGradient() lets a condition that extrapolates the cell value
+// (zeroGradient) use the cell gradient for a second-order face value on
+// non-orthogonal cells; the others ignore the gradient (CellField::
+// correctBoundaryWithGradient).
 #include "Export.hpp"
 #include "Types.hpp"
 #include "dictionary/Dict.hpp"
@@ -14,6 +18,7 @@
 
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace numels::mesh {
@@ -24,6 +29,11 @@ struct Patch;
 namespace numels::fields {
 
 class FieldStore;
+
+/// The cell gradient of a field value: grad(phi) for a scalar; for a vector u,
+/// the matrix G with G(i, j) = d u_j / d x_i (OpenFOAM's grad(U)), so that
+/// the change of u along t is G^T t.
+template <class T> using GradientOf = std::conditional_t<std::is_same_v<T, double>, Vec3, Mat3>;
 
 struct PatchContext {
     const mesh::PolyMesh& mesh;
@@ -46,6 +56,10 @@ public:
     virtual void update(double /*time*/) {}
     /// Set the face values from the adjacent cell values.
     virtual void evaluate(std::span<const T> cellValues) = 0;
+    /// As evaluate(), given the cell gradients too (nCells each); by default the gradient is not used.
+    virtual void evaluateWithGradient(std::span<const T> cellValues, std::span<const GradientOf<T>> /*cellGradients*/) {
+        evaluate(cellValues);
+    }
     /// Coefficients of the face value (see above), one per face of the patch.
     virtual void valueCoeffs(std::span<T> internal, std::span<T> boundary) const = 0;
     /// Coefficients of the face-normal gradient.

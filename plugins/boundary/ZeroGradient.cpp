@@ -6,19 +6,44 @@
 namespace numels::boundary {
 
 template <class T>
-ZeroGradient<T>::ZeroGradient(const fields::PatchContext& context, const Dict&) : fields::PatchField<T>(context) {}
-
-template <class T> void ZeroGradient<T>::evaluate(std::span<const T> cellValues) {
-    for (Index i = 0; i < this->size(); ++i) this->values_[i] = cellValues[this->faceCell(i)];
+ZeroGradient<T>::ZeroGradient(const fields::PatchContext& context, const Dict&)
+    : fields::PatchField<T>(context), tangentialOffset_(this->size()), correction_(this->size(), zeroValue<T>()) {
+    const auto& g = this->mesh().geometry();
+    for (Index i = 0; i < this->size(); ++i) {
+        const Index f = this->patch().start + i;
+        const Vec3 n = g.Sf[f] / g.magSf[f];
+        tangentialOffset_[i] = g.d[f] - g.d[f].dot(n) * n;
+    }
 }
 
+template <class T> void ZeroGradient<T>::evaluate(std::span<const T> cellValues) {
+    for (Index i = 0; i < this->size(); ++i) {
+        correction_[i] = zeroValue<T>();
+        this->values_[i] = cellValues[this->faceCell(i)];
+    }
+}
+
+template <class T>
+void ZeroGradient<T>::evaluateWithGradient(std::span<const T> cellValues,
+                                           std::span<const fields::GradientOf<T>> cellGradients) {
+    for (Index i = 0; i < this->size(); ++i) {
+        const Index c = this->faceCell(i);
+        if constexpr (std::is_same_v<T, double>)
+            correction_[i] = cellGradients[c].dot(tangentialOffset_[i]);
+        else
+            correction_[i] = cellGradients[c].transpose() * tangentialOffset_[i];
+        this->values_[i] = cellValues[c] + correction_[i];
+    }
+}
+
+// phi_f = 1 phi_P + correction: the face value the condition last gave.
 template <class T> void ZeroGradient<T>::valueCoeffs(std::span<T> internal, std::span<T> boundary) const {
     for (Index i = 0; i < this->size(); ++i) {
         if constexpr (std::is_same_v<T, double>)
             internal[i] = 1.0;
         else
             internal[i] = Vec3::Ones();
-        boundary[i] = zeroValue<T>();
+        boundary[i] = correction_[i];
     }
 }
 
@@ -34,9 +59,11 @@ template class ZeroGradient<Vec3>;
 
 namespace {
 const registry::Registrar<fields::PatchField<double>, ZeroGradient<double>> registerScalar{
-    "zeroGradient", "face value equals the cell value", ZeroGradient<double>::parameters()};
+    "zeroGradient", "zero normal gradient: face value from the cell value (and its tangential gradient)",
+    ZeroGradient<double>::parameters()};
 const registry::Registrar<fields::PatchField<Vec3>, ZeroGradient<Vec3>> registerVector{
-    "zeroGradient", "face value equals the cell value", ZeroGradient<Vec3>::parameters()};
+    "zeroGradient", "zero normal gradient: face value from the cell value (and its tangential gradient)",
+    ZeroGradient<Vec3>::parameters()};
 }  // namespace
 
 }  // namespace numels::boundary

@@ -137,8 +137,16 @@ Problem neumannProblem() {
     return p;
 }
 
+Problem cosineNeumannProblem() {
+    Problem p;
+    p.exact = [](const Vec3& x) { return std::cos(pi * x.x()) * std::cos(pi * x.y()); };
+    p.source = [](const Vec3& x) { return 2 * pi * pi * std::cos(pi * x.x()) * std::cos(pi * x.y()); };
+    p.zeroGradientPatches = {"left", "right", "bottom"};
+    return p;
+}
+
 Solution solveProblem(const mesh::PolyMesh& mesh, const Problem& problem, fvm::NonOrthogonalCorrection method,
-                      const std::string& gradientScheme, int maxCorrectors) {
+                      const std::string& gradientScheme, int maxCorrectors, bool gradientBoundary) {
     const auto gradient = registry::Registry<fvm::GradientScheme>::instance().create(
         {mesh}, Dict::parse("\"" + gradientScheme + "\"", "case.json"));
     const fvm::Laplacian laplacian(mesh, method, *gradient);
@@ -168,7 +176,10 @@ Solution solveProblem(const mesh::PolyMesh& mesh, const Problem& problem, fvm::N
             scale = std::max(scale, std::abs(next[c]));
         }
         std::copy(next.begin(), next.end(), phi->data().begin());
-        phi->correctBoundary();
+        if (gradientBoundary && laplacian.split().corrects())
+            phi->correctBoundaryWithGradient(grad);
+        else
+            phi->correctBoundary();
         s.correctors = i;
         if (!laplacian.split().corrects() || (i > 0 && change <= 1e-12 * std::max(scale, 1.0))) {
             s.converged = true;

@@ -74,6 +74,9 @@ Problem sineProblem();
 Problem variableGammaProblem();
 /// phi = cos(pi x) exp(y): zero normal gradient on x = 0 and x = 1.
 Problem neumannProblem();
+/// phi = cos(pi x) cos(pi y): zero normal gradient on x = 0, x = 1 and y = 0
+/// (zeroGradient there), the exact value on y = 1 (the level of phi).
+Problem cosineNeumannProblem();
 
 struct Solution {
     double l2Error = 0;
@@ -83,7 +86,10 @@ struct Solution {
 
 /// Solves the problem on `mesh`, iterating the deferred correction until the
 /// largest change is below 1e-12 (relative) or `maxCorrectors` is reached.
+/// With `gradientBoundary` (as a solver does where it corrects) the boundary
+/// values after each solve use the gradient of that corrector
+/// (correctBoundaryWithGradient), otherwise the cell values alone (correctBoundary).
 Solution solveProblem(const mesh::PolyMesh& mesh, const Problem& problem, fvm::NonOrthogonalCorrection method,
-                      const std::string& gradientScheme, int maxCorrectors = 400);
+                      const std::string& gradientScheme, int maxCorrectors = 400, bool gradientBoundary = true);
 
 }  // namespace numels::test

@@ -25,11 +25,11 @@ struct Orders {
 };
 
 Orders measure(MeshKind kind, const test::Problem& problem, NonOrthogonalCorrection method,
-               const std::string& gradient) {
+               const std::string& gradient, bool gradientBoundary = true) {
     Orders o;
     for (int n : {16, 32, 64}) {
         const auto mesh = test::makeMesh(kind, n);
-        const auto s = test::solveProblem(*mesh, problem, method, gradient);
+        const auto s = test::solveProblem(*mesh, problem, method, gradient, 400, gradientBoundary);
         o.errors.push_back(s.l2Error);
         o.converged = o.converged && s.converged;
     }
@@ -108,18 +108,55 @@ TEST(Laplacian, ZeroGradientWallsAreSecondOrderOnTheOrthogonalMesh) {
     EXPECT_GE(o.fine(), 1.8);
 }
 
-TEST(Laplacian, ZeroGradientWallsOfNonOrthogonalCellsLoseAnOrder) {
-    // zeroGradient gives phi_b = phi_P at the face centre: off by grad(phi) .
-    // (d - (n . d) n), O(h), where the wall cells are sheared, and the gradient
-    // of the wall cells (hence the correction) is O(1) wrong there; the error
-    // tends to first order (16-128: orders 1.9, 1.5, 1.1).
-    const Orders o =
-        measure(MeshKind::distorted, test::neumannProblem(), NonOrthogonalCorrection::overRelaxed, "Gauss");
+TEST(Laplacian, ZeroGradientWallsOfNonOrthogonalCellsLoseAnOrderWithoutTheGradient) {
+    // zeroGradient from the cell value alone (correctBoundary) gives phi_b =
+    // phi_P at the face centre: off by grad(phi) . (d - (n . d) n), O(h), where
+    // the wall cells are sheared, and the gradient of the wall cells (hence the
+    // correction) is O(1) wrong there; the error tends to first order (16-128:
+    // orders 1.9, 1.5, 1.1).
+    const Orders o = measure(MeshKind::distorted, test::neumannProblem(), NonOrthogonalCorrection::overRelaxed,
+                             "Gauss", false);
     RecordProperty("orders", std::to_string(o.coarse()) + " " + std::to_string(o.fine()));
     EXPECT_TRUE(o.converged);
     EXPECT_GE(o.fine(), 0.9);
     EXPECT_LT(o.errors[2], 1e-3);
+    EXPECT_LT(o.fine(), 1.7);
 }
+
+struct ZeroGradientCase {
+    const char* name;
+    test::Problem (*problem)();
+    const char* gradient;
+};
+
+class ZeroGradientOrder : public ::testing::TestWithParam<ZeroGradientCase> {};
+
+TEST_P(ZeroGradientOrder, DistortedWallCellsStaySecondOrderWithTheGradient) {
+    // phi_b = phi_P + grad(phi)_P . t (CellField::correctBoundaryWithGradient)
+    // restores second order; without the gradient the same case is below 1.8.
+    const auto& c = GetParam();
+    const Orders with = measure(MeshKind::distorted, c.problem(), NonOrthogonalCorrection::overRelaxed, c.gradient);
+    const Orders without =
+        measure(MeshKind::distorted, c.problem(), NonOrthogonalCorrection::overRelaxed, c.gradient, false);
+    RecordProperty("orders", std::to_string(with.coarse()) + " " + std::to_string(with.fine()));
+    RecordProperty("ordersWithoutGradient", std::to_string(without.coarse()) + " " + std::to_string(without.fine()));
+    RecordProperty("errors", std::to_string(with.errors[0]) + " " + std::to_string(with.errors[1]) + " " +
+                                 std::to_string(with.errors[2]));
+    RecordProperty("errorsWithoutGradient", std::to_string(without.errors[0]) + " " +
+                                                std::to_string(without.errors[1]) + " " +
+                                                std::to_string(without.errors[2]));
+    EXPECT_TRUE(with.converged);
+    EXPECT_GE(with.coarse(), 1.8);
+    EXPECT_GE(with.fine(), 1.8);
+    EXPECT_LT(with.errors[2], without.errors[2]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Problems, ZeroGradientOrder,
+                         ::testing::Values(ZeroGradientCase{"cosCos_Gauss", test::cosineNeumannProblem, "Gauss"},
+                                           ZeroGradientCase{"cosExp_Gauss", test::neumannProblem, "Gauss"},
+                                           ZeroGradientCase{"cosCos_leastSquares", test::cosineNeumannProblem,
+                                                            "leastSquares"}),
+                         [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
 TEST(Laplacian, OnlyOverRelaxedCorrectorsConvergeAt45Degrees) {
     // The implicit part of minimumCorrection and orthogonalCorrection is too
