@@ -38,7 +38,7 @@ numels_error_test(malformedJson "malformedJson/case.json:4:[0-9]+: JSON syntax e
                   check ${CMAKE_CURRENT_SOURCE_DIR}/malformedJson)
 numels_error_test(missingCaseFolder "no such case folder" check ${CMAKE_CURRENT_SOURCE_DIR}/noSuchCase)
 numels_error_test(missingOpenFoamMesh
-                  "case.json: mesh.path: no OpenFOAM mesh folder \".*/base/constant/polyMesh\" \\(expected points, faces, owner, neighbour and boundary in it\\)"
+                  "--set mesh=.*: mesh.path: no OpenFOAM mesh folder \".*/base/constant/polyMesh\" \\(expected points, faces, owner, neighbour and boundary in it\\)"
                   check ${base} "--set=mesh={\"type\":\"openfoam\",\"path\":\"constant/polyMesh\"}")
 numels_error_test(negativeVolumeMesh "cell 0 has negative volume" check ${CMAKE_CURRENT_SOURCE_DIR}/invertedBlock)
 numels_error_test(unknownPatch "no patch \"outlett\" in the mesh; did you mean \"outlet\""
