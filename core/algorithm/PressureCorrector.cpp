@@ -4,16 +4,30 @@
 #include "mesh/PolyMesh.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace numels::algorithm {
+
+namespace {
+
+// True when the boundary conditions fix the level of p: the matrix then has
+// boundary contributions on its diagonal beyond the internal faces' (each
+// internal face adds |upper| to two diagonals). Asked per solve, as a
+// condition such as inletOutlet fixes p only on faces where flow enters.
+bool boundaryFixesLevel(const fvm::LduSystem& eq) {
+    double diag = 0, offDiagonal = 0;
+    for (double d : eq.diag) diag += std::abs(d);
+    for (std::size_t f = 0; f < eq.upper.size(); ++f) offDiagonal += std::abs(eq.upper[f]) + std::abs(eq.lower[f]);
+    return diag - offDiagonal > 1e-12 * diag;
+}
+
+}  // namespace
 
 PressureCorrector::PressureCorrector(fields::CellField<double>& p, const fvm::GradientScheme& gradient,
                                      const fvm::Laplacian& laplacian, std::unique_ptr<linear::LinearSolver> solver,
                                      int nNonOrthogonalCorrectors, Index pRefCell, double pRefValue)
     : p_(p), mesh_(p.mesh()), gradient_(gradient), laplacian_(laplacian), solver_(std::move(solver)),
       nNonOrth_(nNonOrthogonalCorrectors), pRefCell_(pRefCell), pRefValue_(pRefValue) {
-    for (Index q = 0; q < static_cast<Index>(mesh_.patches().size()); ++q)
-        if (p_.boundary(q).fixesValue() && mesh_.patches()[q].size > 0) pressureFixed_ = true;
     const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
     A_.build(mesh_);
     eq_.resize(nC, mesh_.nInternalFaces());
@@ -51,6 +65,7 @@ void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3
         eq_.setZero();
         laplacian_.assemble(faceCoefficient, p_, gradP_, eq_);
         for (Index c = 0; c < nC; ++c) eq_.source[c] -= div_[c];
+        pressureFixed_ = boundaryFixesLevel(eq_);
         if (!pressureFixed_) {
             // OpenFOAM's setReference: the matrix of a closed domain is singular.
             eq_.source[pRefCell_] += eq_.diag[pRefCell_] * pRefValue_;

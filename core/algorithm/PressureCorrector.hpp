@@ -27,7 +27,8 @@ namespace numels::algorithm {
 
 class NUMELS_API PressureCorrector {
 public:
-    /// `pRefCell`/`pRefValue` pin the level when no boundary fixes p.
+    /// `pRefCell`/`pRefValue` pin the level when no boundary fixes p (asked
+    /// at every solve: inletOutlet fixes p only where flow enters).
     PressureCorrector(fields::CellField<double>& p, const fvm::GradientScheme& gradient, const fvm::Laplacian& laplacian,
                       std::unique_ptr<linear::LinearSolver> solver, int nNonOrthogonalCorrectors, Index pRefCell,
                       double pRefValue);
@@ -39,6 +40,7 @@ public:
     void correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration, std::span<const double> faceCoefficient,
                  double inverseRho, double deltaT, std::span<double> flux);
 
+    /// Whether the last solve's boundary conditions fixed the level of p.
     bool pressureFixed() const { return pressureFixed_; }
     const linear::SolveStats& stats() const { return stats_; }
     const linear::SolveStats* statsPointer() const { return &stats_; }

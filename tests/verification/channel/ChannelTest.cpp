@@ -87,5 +87,22 @@ TEST(Channel, OutletFluxBalanceDoesNotDependOnTheTimeStep) {
     EXPECT_NEAR(coarse.dpdx, fine.dpdx, 1e-3 * 0.6);
 }
 
+// Flow drawn in through an open end whose pressure is inletOutlet (p = 0
+// where flow enters): that condition fixes the level of p, so no reference
+// cell may be pinned on top of it. Pinned, the reference cell's row no longer
+// states continuity: the continuity error there was of order 1 1/s.
+TEST(Channel, AnInletOutletPressureFixesTheLevel) {
+    FlowRun r("channel", {"mesh.blocks.0.cells=[40,8,1]", "time.endTime=0.5", "solvers.steadyTolerance=0",
+                          R"(boundary.inlet={"U":"zeroGradient","p":{"type":"inletOutlet","inletValue":0}})",
+                          R"(boundary.outlet={"U":{"type":"fixedValue","value":[1,0,0]},"p":"zeroGradient"})",
+                          "output.functions=[]"});
+    r.run();
+    EXPECT_LT(r.solver->continuityError(), 1e-9);
+    // Downstream of an open inflow at p = 0 the pressure falls: negative everywhere.
+    double highest = -1e300;
+    for (Index c = 0; c < r.mesh->nCells(); ++c) highest = std::max(highest, r.solver->p()[c]);
+    EXPECT_LT(highest, 0.0);
+}
+
 }  // namespace
 }  // namespace numels::verification
