@@ -173,9 +173,14 @@ std::vector<double> AlphaTransport::historyRow() const {
 }
 
 std::string AlphaTransport::progress() const {
+    // The upper bound as 1 + overshoot when it is near 1 (where boundedness is
+    // read off), plainly otherwise (a max of 0.05 is not "1-9.5e-01").
+    char high[32];
+    if (std::abs(maxAlpha_ - 1.0) < 1e-3) std::snprintf(high, sizeof(high), "1%+.1e", maxAlpha_ - 1.0);
+    else std::snprintf(high, sizeof(high), "%.4g", maxAlpha_);
     char line[160];
-    std::snprintf(line, sizeof(line), "iterations %d (residual %.1e)  alpha [%.2e, 1%+.1e]", equation_->iterations(),
-                  equation_->residual(), minAlpha_, maxAlpha_ - 1.0);
+    std::snprintf(line, sizeof(line), "iterations %d (residual %.1e)  alpha [%.2e, %s]", equation_->iterations(),
+                  equation_->residual(), minAlpha_, high);
     return line;
 }
 

@@ -41,6 +41,15 @@ bool TimeLoop::step() {
     // 1. The time step, from the Courant number of the current flux.
     time_.chooseDeltaT(mode_->courant(time_.deltaT()));
     const double t = time_.time(), dt = time_.deltaT();
+    if (time_.shortenedFixedStep() && ++shortenedSteps_ <= 3) {
+        char line[200];
+        std::snprintf(line, sizeof(line),
+                      "note: step %ld is %.9g s, not the fixed %.9g s, to land on a write or end time "
+                      "(time.writeControl runTime keeps the step)%s",
+                      time_.step() + 1, dt, case_.section("time").get<double>("deltaT"),
+                      shortenedSteps_ == 3 ? "; further such steps are not listed" : "");
+        log_.info(line);
+    }
     courant_ = mode_->courant(dt);
     state_.capture();  // the last good state, and what an outer-corrector reset returns to
     try {

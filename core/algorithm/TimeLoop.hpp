@@ -76,7 +76,7 @@ private:
     bool restart_;
     std::unique_ptr<io::CsvHistory> history_;
     double courant_ = 0, startTime_ = 0, startWall_ = 0, outputSeconds_ = 0, stepSeconds_ = 0;
-    long steps_ = 0, unconverged_ = 0;
+    long steps_ = 0, unconverged_ = 0, shortenedSteps_ = 0;
 };
 
 }  // namespace numels::algorithm

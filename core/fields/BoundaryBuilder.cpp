@@ -1,6 +1,8 @@
 #include "fields/BoundaryBuilder.hpp"
 
 #include "dictionary/Suggest.hpp"
+
+#include <algorithm>
 #include "mesh/PolyMesh.hpp"
 
 namespace numels::fields {
@@ -24,6 +26,24 @@ void checkBoundarySection(const Dict& boundary, const mesh::PolyMesh& mesh, cons
             if (std::find(fieldNames.begin(), fieldNames.end(), fieldName) == fieldNames.end())
                 patchDict.fail("unknown field \"" + fieldName + "\";" + dictionary::didYouMean(fieldName, fieldNames) +
                                "\n  fields of this run: " + dictionary::joinNames(fieldNames));
+    }
+    // Every missing condition at once, not one per run.
+    std::vector<std::string> missing;
+    for (const auto& patch : mesh.patches()) {
+        if (patch.type == mesh::PatchType::empty || patch.type == mesh::PatchType::symmetry) continue;
+        const bool joined = std::any_of(mesh.cyclic().pairs.begin(), mesh.cyclic().pairs.end(), [&](const auto& pair) {
+            return patch.name == pair.first || patch.name == pair.second;
+        });
+        if (joined) continue;
+        for (const auto& fieldName : fieldNames)
+            if (!(boundary.has(patch.name) && boundary.sub(patch.name).has(fieldName)))
+                missing.push_back("field \"" + fieldName + "\" on patch \"" + patch.name + "\"");
+    }
+    if (!missing.empty()) {
+        std::string all;
+        for (const auto& m : missing) all += "\n  missing condition for " + m;
+        boundary.fail(std::to_string(missing.size()) + " missing boundary condition" + (missing.size() > 1 ? "s" : "") +
+                      " (every patch needs one per field; empty and symmetry patches set theirs):" + all);
     }
 }
 

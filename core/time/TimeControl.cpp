@@ -12,7 +12,10 @@ ParamSpec TimeControl::parameters() {
         .required("writeInterval", ParamType::number, "s", "simulated time between writes")
         .optional("adjustTimeStep", ParamType::boolean, false, "", "adjust deltaT to keep the Courant number at maxCourant")
         .optional("maxCourant", ParamType::number, 0.5, "", "largest Courant number when adjustTimeStep")
-        .optional("maxDeltaT", ParamType::number, 1e300, "s", "largest time step when adjustTimeStep");
+        .optional("maxDeltaT", ParamType::number, 1e300, "s", "largest time step when adjustTimeStep")
+        .choice("writeControl", {"adjustableRunTime", "runTime"}, "adjustableRunTime",
+                "adjustableRunTime: shorten steps to land on write times; runTime: keep the step and write at the "
+                "first step at or past each write time (both land on endTime)");
     return s;
 }
 
@@ -25,6 +28,7 @@ TimeControl::TimeControl(const Dict& section) {
     adjust_ = d.get<bool>("adjustTimeStep");
     maxCourant_ = d.get<double>("maxCourant");
     maxDeltaT_ = d.get<double>("maxDeltaT");
+    landOnWrites_ = d.get<std::string>("writeControl") == "adjustableRunTime";
     if (!(deltaT_ > 0)) d.fail("expected a positive time step", "deltaT");
     if (!(endTime_ > 0)) d.fail("expected a positive end time", "endTime");
     if (!(writeInterval_ > 0)) d.fail("expected a positive write interval", "writeInterval");
@@ -38,7 +42,7 @@ void TimeControl::chooseDeltaT(double courant) {
         const double ratio = maxCourant_ / courant;
         deltaT_ = std::min({ratio * deltaT_, (1.0 + 0.1 * ratio) * deltaT_, 1.2 * deltaT_, maxDeltaT_});
     }
-    const double target = std::min(nextWriteTime(), endTime_);
+    const double target = landOnWrites_ ? std::min(nextWriteTime(), endTime_) : endTime_;
     const double left = target - time_;
     if (adjust_) {
         // Equal steps that land on the target.
@@ -53,6 +57,7 @@ void TimeControl::chooseDeltaT(double courant) {
         // under 0.1% of the step is taken into this step instead (a step of
         // 1e-8 dt throws the pressure of the projection out by 1e8).
         deltaT_ = left <= nominalDeltaT_ * (1.0 + 1e-3) ? left : nominalDeltaT_;
+        shortened_ = deltaT_ != nominalDeltaT_;
     }
 }
 

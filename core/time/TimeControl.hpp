@@ -1,6 +1,8 @@
 #pragma once
 // Time control from the "time" section: fixed or Courant-adjusted time
-// steps that land exactly on write times and on endTime.
+// steps that land exactly on write times (writeControl adjustableRunTime,
+// the default) or keep their length and write at the first step past each
+// write time (runTime); both land on endTime.
 //   "time": {"endTime": 2, "deltaT": 1e-3, "adjustTimeStep": true, "maxCourant": 0.5, "writeInterval": 0.25}
 #include "Export.hpp"
 #include "dictionary/Dict.hpp"
@@ -25,6 +27,9 @@ public:
     /// Choose the next step from the Courant number the current deltaT gives
     /// (adjustTimeStep), then shorten it to land on the next write or end time.
     void chooseDeltaT(double courantAtCurrentDeltaT);
+    /// True when the last chooseDeltaT shortened a fixed step to land on a
+    /// write or end time (time.writeControl adjustableRunTime), for the log.
+    bool shortenedFixedStep() const { return shortened_; }
     /// t += deltaT.
     void advance();
     /// True when the time just reached is a write time (or the end).
@@ -41,7 +46,7 @@ private:
     double nextWriteTime() const { return (writeIndex_ + 1) * writeInterval_; }
 
     double time_ = 0, deltaT_, nominalDeltaT_, endTime_, writeInterval_, maxCourant_, maxDeltaT_;
-    bool adjust_;
+    bool adjust_, landOnWrites_ = true, shortened_ = false;
     long step_ = 0;
     int writeIndex_ = 0;
     bool writeNow_ = false;

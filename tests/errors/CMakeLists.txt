@@ -45,6 +45,9 @@ numels_error_test(unknownPatch "no patch \"outlett\" in the mesh; did you mean \
                   check ${base} "--set=boundary.outlett={\"alpha\":\"zeroGradient\"}")
 numels_error_test(missingCondition "missing condition for field \"alpha\" on patch \"walls\""
                   check ${base} "--set=boundary={\"inlet\":{\"alpha\":\"zeroGradient\"},\"outlet\":{\"alpha\":\"zeroGradient\"}}")
+numels_error_test(allMissingConditionsAtOnce
+                  "2 missing boundary conditions .*\n  missing condition for field \"alpha\" on patch \"outlet\"\n  missing condition for field \"alpha\" on patch \"walls\""
+                  check ${base} "--set=boundary={\"inlet\":{\"alpha\":\"zeroGradient\"}}")
 numels_error_test(unknownBoundaryCondition "unknown scalar boundary \"fixedvalue\""
                   check ${base} "--set=boundary.walls.alpha=fixedvalue")
 numels_error_test(unknownMeshSource "unknown meshSource \"blok\"; did you mean \"block\""
