@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <map>
 
 namespace numels::cli {
 
@@ -49,7 +50,14 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
         }
         return 0;
     }
-    const auto it = families.find(args[0]);
+    // A family is also found under the case.json key that names its plugins
+    // (output.functions lists function objects, solvers.U a linearSolver, ...).
+    static const std::map<std::string, std::string> keyNames{
+        {"functions", "function"}, {"solvers", "linearSolver"}, {"mesh", "meshSource"},  {"velocity", "velocityField"},
+        {"regions", "region"},     {"physics", "model"},        {"models", "model"},     {"displacement", "pointDisplacement"}};
+    const auto alias = keyNames.find(args[0]);
+    const std::string family = families.count(args[0]) == 0 && alias != keyNames.end() ? alias->second : args[0];
+    const auto it = families.find(family);
     if (it == families.end())
         throw InputError("unknown family \"" + args[0] + "\";" + dictionary::didYouMean(args[0], familyNames) +
                          "\n  families: " + dictionary::joinNames(familyNames));
@@ -68,7 +76,7 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
             names.push_back(e.name);
             if (e.name != args[1]) continue;
             found = true;
-            out << args[0] << " " << e.name << (variant.empty() ? "" : " (" + variant + ")") << ": " << e.summary
+            out << family << " " << e.name << (variant.empty() ? "" : " (" + variant + ")") << ": " << e.summary
                 << "   [" << e.library << "]\n";
             printParams(e, out);
         }

@@ -119,3 +119,7 @@ numels_error_test(pluginPathNotAFolder "NUMELS_PLUGIN_PATH: .*/case.json is a fi
 set_tests_properties(errors.pluginPathNotAFolder PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=${base}/case.json")
 numels_error_test(pluginPathMissing "NUMELS_PLUGIN_PATH: /nonexistent/numels does not exist" list)
 set_tests_properties(errors.pluginPathMissing PROPERTIES ENVIRONMENT "NUMELS_PLUGIN_PATH=/nonexistent/numels")
+
+# `numels list` finds a family under the case key that names its plugins too.
+add_test(NAME errors.listFamilyByCaseKey COMMAND ${expectSuccess} "surfaceFieldValue" ${numels} list functions)
+set_tests_properties(errors.listFamilyByCaseKey PROPERTIES LABELS "errors;quick")
