@@ -21,7 +21,7 @@ void addConvection(const mesh::PolyMesh& mesh, std::span<const double> flux, std
         eq.lower[f] -= F * wOwn;
         eq.diag[nei[f]] -= F * wNei;
     }
-    std::vector<double> vi, vb;
+    thread_local std::vector<double> vi, vb;  // per-thread scratch: no allocation once sized
     for (Index p = 0; p < static_cast<Index>(mesh.patches().size()); ++p) {
         const auto& patch = mesh.patches()[p];
         if (patch.type == mesh::PatchType::empty) continue;

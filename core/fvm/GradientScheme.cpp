@@ -12,7 +12,10 @@ namespace numels::fvm {
 GradientScheme::GradientScheme(const GradientContext& context) : mesh_(context.mesh) {}
 
 void GradientScheme::gradientOf(const fields::CellField<double>& phi, std::span<Vec3> grad) const {
-    std::vector<double> boundary(mesh_.nFaces() - mesh_.nInternalFaces());
+    // Per-thread scratch, sized on first use: a step allocates nothing, and
+    // threads share nothing mutable.
+    thread_local std::vector<double> boundary;
+    boundary.resize(static_cast<std::size_t>(mesh_.nFaces() - mesh_.nInternalFaces()));
     boundaryFaceValues(phi, boundary);
     gradient(phi.values(), boundary, grad);
 }

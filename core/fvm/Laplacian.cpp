@@ -54,7 +54,7 @@ void Laplacian::forEachCorrectionFlux(std::span<const double> gamma, const field
 
 template <class Use>
 void Laplacian::forEachBoundaryGradient(const fields::CellField<double>& phi, Use&& use) const {
-    std::vector<double> gi, gb;
+    thread_local std::vector<double> gi, gb;  // per-thread scratch: no allocation once sized
     for (Index p = 0; p < static_cast<Index>(mesh_.patches().size()); ++p) {
         const auto& patch = mesh_.patches()[p];
         if (isEmpty(patch)) continue;
@@ -123,7 +123,8 @@ void Laplacian::assemble(std::span<const double> gamma, const fields::CellField<
 void Laplacian::apply(std::span<const double> gamma, const fields::CellField<double>& phi,
                       std::span<const Vec3> gradPhi, std::span<double> result) const {
     checkSizes(gamma, phi, gradPhi, true, result.size());
-    std::vector<double> flux(mesh_.nFaces());
+    thread_local std::vector<double> flux;  // per-thread scratch: no allocation once sized
+    flux.resize(static_cast<std::size_t>(mesh_.nFaces()));
     faceFlux(gamma, phi, gradPhi, flux);
     netOutflow(mesh_, flux, result);
 }
