@@ -105,7 +105,7 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
     alpha0_.assign(alpha_.values().begin(), alpha_.values().end());
 
     context.state.add("alpha", alpha_.values());
-    context.state.add("alpha0", std::span<double>(alpha0_));
+    context.state.add("alpha0", std::span<double>(alpha0_), SavedState::Kind::fixed);
     context.state.add("phi", std::span<double>(flux_));
 }
 

@@ -10,24 +10,27 @@
 
 namespace numels::algorithm {
 
-void SavedState::add(std::string name, std::span<double> values) {
+void SavedState::add(std::string name, std::span<double> values, Kind kind) {
     for (const auto& e : entries_)
         if (e.name == name) throw std::logic_error("saved state: \"" + name + "\" added twice");
-    entries_.push_back({std::move(name), values, std::vector<double>(values.size())});
+    entries_.push_back(
+        {std::move(name), values, std::vector<double>(kind == Kind::fixed ? 0 : values.size())});
 }
 
-void SavedState::add(std::string name, std::span<Vec3> values) {
+void SavedState::add(std::string name, std::span<Vec3> values, Kind kind) {
     // Vec3 is three contiguous doubles (Eigen::Vector3d, no padding).
     static_assert(sizeof(Vec3) == 3 * sizeof(double));
-    add(std::move(name), std::span<double>(values.data()->data(), 3 * values.size()));
+    add(std::move(name), std::span<double>(values.data()->data(), 3 * values.size()), kind);
 }
 
 void SavedState::capture() {
-    for (auto& e : entries_) std::copy(e.values.begin(), e.values.end(), e.copy.begin());
+    for (auto& e : entries_)
+        if (!e.copy.empty()) std::copy(e.values.begin(), e.values.end(), e.copy.begin());
 }
 
 void SavedState::restore() {
-    for (auto& e : entries_) std::copy(e.copy.begin(), e.copy.end(), e.values.begin());
+    for (auto& e : entries_)
+        if (!e.copy.empty()) std::copy(e.copy.begin(), e.copy.end(), e.values.begin());
 }
 
 std::vector<std::string> SavedState::names() const {

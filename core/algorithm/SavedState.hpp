@@ -20,9 +20,11 @@ namespace numels::algorithm {
 class NUMELS_API SavedState {
 public:
     /// A view of `values` under `name` (unique); the array must outlive this object
-    /// and keep its size.
-    void add(std::string name, std::span<double> values);
-    void add(std::string name, std::span<Vec3> values);
+    /// and keep its size. An array that no step changes (an initial field kept
+    /// for comparison) is `fixed`: checkpointed, but not captured every step.
+    enum class Kind { changesEveryStep, fixed };
+    void add(std::string name, std::span<double> values, Kind kind = Kind::changesEveryStep);
+    void add(std::string name, std::span<Vec3> values, Kind kind = Kind::changesEveryStep);
 
     /// Copies every array aside.
     void capture();
@@ -41,7 +43,7 @@ private:
     struct Entry {
         std::string name;
         std::span<double> values;
-        std::vector<double> copy;
+        std::vector<double> copy;  ///< empty for a fixed array
     };
     std::vector<Entry> entries_;
 };
