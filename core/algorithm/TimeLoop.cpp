@@ -34,6 +34,14 @@ TimeLoop::TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::p
     output_.makeFunctions(store_, {mode_->historyName()}, resumeAfter);
 }
 
+void TimeLoop::checkBeforeMesh(const Case& c) {
+    const time::TimeControl time(c.section("time"));
+    c.section("output").validated(RunOutput::parameters({}), "output");
+    const Dict physics = c.section("physics");
+    if (physics.has("model"))
+        registry::Registry<SolverMode>::instance().entry(physics.get<std::string>("model"), physics.sub("model"));
+}
+
 // One step t -> t + dt, in the order of DESIGN.md §1.
 bool TimeLoop::step() {
     if (!time_.running() || mode_->steady()) return false;

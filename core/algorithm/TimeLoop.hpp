@@ -37,6 +37,10 @@ public:
     TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::path outputDir, io::Log& log,
              bool restart = false, std::optional<std::filesystem::path> checkpointDir = std::nullopt);
 
+    /// What can be checked before the mesh is built (a typo must not wait for
+    /// a large mesh): the time and output sections' keys and the model's name.
+    static void checkBeforeMesh(const Case& c);
+
     /// The time loop to endTime (or a steady state) with output and checkpoints.
     void run();
     /// One time step without output; false once endTime or a steady state is reached.

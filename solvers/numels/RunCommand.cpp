@@ -14,6 +14,7 @@ namespace numels::cli {
 namespace {
 
 std::unique_ptr<mesh::PolyMesh> checkedMesh(const algorithm::Case& c, bool print) {
+    algorithm::TimeLoop::checkBeforeMesh(c);
     auto mesh = c.buildMesh();
     const auto report = mesh::checkQuality(*mesh);
     if (print) mesh::printQuality(report, std::cout);

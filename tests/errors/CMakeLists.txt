@@ -123,3 +123,8 @@ set_tests_properties(errors.pluginPathMissing PROPERTIES ENVIRONMENT "NUMELS_PLU
 # `numels list` finds a family under the case key that names its plugins too.
 add_test(NAME errors.listFamilyByCaseKey COMMAND ${expectSuccess} "surfaceFieldValue" ${numels} list functions)
 set_tests_properties(errors.listFamilyByCaseKey PROPERTIES LABELS "errors;quick")
+
+# Keys that need no mesh are checked before the mesh is built: the typo is
+# reported, not the (here unbuildable) mesh.
+numels_error_test(keysCheckedBeforeTheMesh "time: unknown key \"endTme\""
+                  check ${base} --set time.endTme=1 "--set=mesh={\"type\":\"openfoam\",\"path\":\"nowhere\"}")
