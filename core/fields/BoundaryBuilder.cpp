@@ -3,9 +3,46 @@
 #include "dictionary/Suggest.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <regex>
 #include "mesh/PolyMesh.hpp"
 
 namespace numels::fields {
+
+namespace {
+
+// A key of the boundary section that is not a patch name but a regular
+// expression over patch names (OpenFOAM's "(left|right)" or ".*Wall" keys).
+bool isPattern(const std::string& key) { return key.find_first_of(".*+?[](|)^$\\") != std::string::npos; }
+
+std::optional<std::regex> patternOf(const Dict& boundary, const std::string& key) {
+    if (!isPattern(key)) return std::nullopt;
+    try {
+        return std::regex(key, std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+        boundary.fail("\"" + key + "\" is neither a patch nor a valid regular expression (" + e.what() + ")", key);
+    }
+}
+
+}  // namespace
+
+std::optional<Dict> conditionFor(const Dict& boundary, const std::string& patch, const std::string& field) {
+    // An exact patch name wins over patterns; a patch two patterns give the
+    // same field to is ambiguous, whatever their order.
+    if (boundary.has(patch) && boundary.sub(patch).has(field)) return boundary.sub(patch).sub(field);
+    std::optional<Dict> found;
+    std::string first;
+    for (const auto& key : boundary.keys()) {
+        const auto pattern = patternOf(boundary, key);
+        if (!pattern || !std::regex_match(patch, *pattern) || !boundary.sub(key).has(field)) continue;
+        if (found)
+            boundary.fail("patch \"" + patch + "\" matches both \"" + first + "\" and \"" + key + "\" for field \"" +
+                          field + "\"; give it by name or make the patterns exclusive");
+        found = boundary.sub(key).sub(field);
+        first = key;
+    }
+    return found;
+}
 
 void checkBoundarySection(const Dict& boundary, const mesh::PolyMesh& mesh, const std::vector<std::string>& fieldNames) {
     if (!boundary.isObject()) boundary.fail("expected an object of patches, found " + Dict::show(boundary.json()));
@@ -17,9 +54,18 @@ void checkBoundarySection(const Dict& boundary, const mesh::PolyMesh& mesh, cons
                                   (patchName == pair.first ? pair.second : pair.first) +
                                   "\" by mesh.cyclic: the pair is interior now and takes no condition",
                               patchName);
-        if (p < 0)
-            boundary.fail("no patch \"" + patchName + "\" in the mesh;" + dictionary::didYouMean(patchName, mesh.patchNames()) +
-                          "\n  patches: " + dictionary::joinNames(mesh.patchNames()));
+        if (p < 0) {
+            if (const auto pattern = patternOf(boundary, patchName)) {
+                const auto names = mesh.patchNames();
+                if (std::none_of(names.begin(), names.end(), [&](const auto& n) { return std::regex_match(n, *pattern); }))
+                    boundary.fail("the pattern \"" + patchName + "\" matches no patch\n  patches: " +
+                                  dictionary::joinNames(names));
+            } else {
+                boundary.fail("no patch \"" + patchName + "\" in the mesh;" +
+                              dictionary::didYouMean(patchName, mesh.patchNames()) +
+                              "\n  patches: " + dictionary::joinNames(mesh.patchNames()));
+            }
+        }
         const Dict patchDict = boundary.sub(patchName);
         if (!patchDict.isObject()) patchDict.fail("expected an object of field conditions, found " + Dict::show(patchDict.json()));
         for (const auto& fieldName : patchDict.keys())
@@ -36,7 +82,7 @@ void checkBoundarySection(const Dict& boundary, const mesh::PolyMesh& mesh, cons
         });
         if (joined) continue;
         for (const auto& fieldName : fieldNames)
-            if (!(boundary.has(patch.name) && boundary.sub(patch.name).has(fieldName)))
+            if (!conditionFor(boundary, patch.name, fieldName))
                 missing.push_back("field \"" + fieldName + "\" on patch \"" + patch.name + "\"");
     }
     if (!missing.empty()) {
@@ -53,11 +99,11 @@ template <class T> void buildBoundary(CellField<T>& field, const Dict& boundary,
     for (Index p = 0; p < static_cast<Index>(mesh.patches().size()); ++p) {
         const auto& patch = mesh.patches()[p];
         const PatchContext context{mesh, p, field.name(), store};
-        const bool given = boundary.has(patch.name) && boundary.sub(patch.name).has(field.name());
+        const std::optional<Dict> given = conditionFor(boundary, patch.name, field.name());
         if (patch.type == mesh::PatchType::empty || patch.type == mesh::PatchType::symmetry) {
             const std::string implied = mesh::toString(patch.type);
             if (given) {
-                const Dict d = boundary.sub(patch.name).sub(field.name());
+                const Dict& d = *given;
                 if (registry::typeOf(d, "boundary condition") != implied)
                     d.fail("patch \"" + patch.name + "\" is of type " + implied + ", so " + field.name() +
                            " must be \"" + implied + "\" there (or left out)");
@@ -70,7 +116,7 @@ template <class T> void buildBoundary(CellField<T>& field, const Dict& boundary,
             boundary.fail("missing condition for field \"" + field.name() + "\" on patch \"" + patch.name +
                           "\" (every patch needs one; empty and symmetry patches set theirs)",
                           patch.name);
-        field.setBoundary(p, Reg::instance().create(context, boundary.sub(patch.name).sub(field.name())));
+        field.setBoundary(p, Reg::instance().create(context, *given));
     }
 }
 

@@ -128,3 +128,14 @@ set_tests_properties(errors.listFamilyByCaseKey PROPERTIES LABELS "errors;quick"
 # reported, not the (here unbuildable) mesh.
 numels_error_test(keysCheckedBeforeTheMesh "time: unknown key \"endTme\""
                   check ${base} --set time.endTme=1 "--set=mesh={\"type\":\"openfoam\",\"path\":\"nowhere\"}")
+
+# Patterns in boundary: a regular expression over patch names gives a condition
+# to every patch it matches; an exact name wins; two patterns for one patch
+# are an error; a pattern that matches nothing is an error.
+add_test(NAME errors.boundaryPatternServesMatchingPatches COMMAND ${expectSuccess} "^Case OK" ${numels} check ${base}
+         "--set=boundary={\"(in|out)let\":{\"alpha\":\"zeroGradient\"},\"walls\":{\"alpha\":\"zeroGradient\"}}")
+set_tests_properties(errors.boundaryPatternServesMatchingPatches PROPERTIES LABELS "errors;quick")
+numels_error_test(boundaryPatternsOverlap "patch \"inlet\" matches both \"[(]in[|]out[)]let\" and \"in[.][*]\" for field \"alpha\""
+                  check ${base} "--set=boundary={\"(in|out)let\":{\"alpha\":\"zeroGradient\"},\"in.*\":{\"alpha\":\"zeroGradient\"},\"walls\":{\"alpha\":\"zeroGradient\"}}")
+numels_error_test(boundaryPatternMatchesNothing "the pattern \"wal[.][*]s2\" matches no patch"
+                  check ${base} "--set=boundary={\"wal.*s2\":{\"alpha\":\"zeroGradient\"},\"inlet\":{\"alpha\":\"zeroGradient\"}}")
