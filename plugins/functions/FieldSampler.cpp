@@ -3,14 +3,19 @@
 #include "dictionary/Suggest.hpp"
 #include "fields/CellField.hpp"
 #include "fields/CellLocator.hpp"
-#include "fvm/GaussGradient.hpp"
 #include "mesh/PolyMesh.hpp"
+
+#include <algorithm>
 
 namespace numels::functions {
 
 FieldSampler::FieldSampler(const mesh::PolyMesh& mesh, const fields::FieldStore& store,
                            std::vector<std::string> fieldNames, std::vector<Vec3> points, const Dict& where)
     : mesh_(mesh), store_(store), fields_(std::move(fieldNames)), points_(std::move(points)) {
+    const std::string interpolation = where.has("interpolation") ? where.get<std::string>("interpolation") : "limited";
+    interpolation_ = interpolation == "cell"     ? Interpolation::cell
+                     : interpolation == "linear" ? Interpolation::linear
+                                                 : Interpolation::limited;
     const auto known = store.cellFieldNames();
     for (const auto& f : fields_)
         if (!store.hasScalar(f) && !store.hasVector(f))
@@ -38,33 +43,51 @@ std::vector<std::string> FieldSampler::columns() const {
     return out;
 }
 
+void FieldSampler::declare(ParamSpec& spec) {
+    spec.choice("interpolation", {"cell", "linear", "limited"}, "limited",
+                "cell value; linear: with the cell gradient; limited: linear within the neighbouring cells' range");
+}
+
+// One field component at point i: `value(c)` of a cell, `faceValue(f)` of a boundary face.
+template <class Value, class FaceValue>
+double FieldSampler::at(std::size_t point, Value value, FaceValue faceValue) const {
+    const Index c = cells_[point];
+    const double own = value(c);
+    if (interpolation_ == Interpolation::cell) return own;
+    const auto& g = mesh_.geometry();
+    const auto& owner = mesh_.owner();
+    const auto& neighbour = mesh_.neighbour();
+    Vec3 grad = Vec3::Zero();
+    double lo = own, hi = own;
+    for (Index f : mesh_.cellFaces()[c]) {
+        const double sign = owner[f] == c ? 1.0 : -1.0;
+        if (f < mesh_.nInternalFaces()) {
+            const double phiO = value(owner[f]), phiN = value(neighbour[f]);
+            grad += sign * (g.w[f] * phiO + (1.0 - g.w[f]) * phiN) * g.Sf[f];
+            const double other = owner[f] == c ? phiN : phiO;
+            lo = std::min(lo, other);
+            hi = std::max(hi, other);
+        } else {
+            grad += faceValue(f) * g.Sf[f];
+        }
+    }
+    const double linear = own + (grad / g.V[c]).dot(points_[point] - g.C[c]);
+    return interpolation_ == Interpolation::linear ? linear : std::clamp(linear, lo, hi);
+}
+
 std::vector<std::vector<double>> FieldSampler::sample() const {
     std::vector<std::vector<double>> values(points_.size());
-    std::vector<Vec3> grad(mesh_.nCells());
-    std::vector<double> component(mesh_.nCells()), boundary(mesh_.nFaces() - mesh_.nInternalFaces());
-    const Index nInternal = mesh_.nInternalFaces();
-    auto gradientOf = [&](auto cellValue, auto faceValue) {
-        for (Index c = 0; c < mesh_.nCells(); ++c) component[c] = cellValue(c);
-        for (Index f = nInternal; f < mesh_.nFaces(); ++f) boundary[f - nInternal] = faceValue(f);
-        fvm::gaussGradient(mesh_, component, boundary, grad);
-    };
     for (const auto& name : fields_) {
         if (store_.hasVector(name)) {
             const auto& U = store_.vector(name);
-            for (int k = 0; k < 3; ++k) {
-                gradientOf([&](Index c) { return U[c][k]; }, [&](Index f) { return U.boundaryFaceValue(f)[k]; });
-                for (std::size_t i = 0; i < points_.size(); ++i) {
-                    const Index c = cells_[i];
-                    values[i].push_back(component[c] + grad[c].dot(points_[i] - mesh_.geometry().C[c]));
-                }
-            }
+            for (int k = 0; k < 3; ++k)
+                for (std::size_t i = 0; i < points_.size(); ++i)
+                    values[i].push_back(at(i, [&](Index c) { return U[c][k]; },
+                                           [&](Index f) { return U.boundaryFaceValue(f)[k]; }));
         } else {
             const auto& s = store_.scalar(name);
-            gradientOf([&](Index c) { return s[c]; }, [&](Index f) { return s.boundaryFaceValue(f); });
-            for (std::size_t i = 0; i < points_.size(); ++i) {
-                const Index c = cells_[i];
-                values[i].push_back(component[c] + grad[c].dot(points_[i] - mesh_.geometry().C[c]));
-            }
+            for (std::size_t i = 0; i < points_.size(); ++i)
+                values[i].push_back(at(i, [&](Index c) { return s[c]; }, [&](Index f) { return s.boundaryFaceValue(f); }));
         }
     }
     return values;

@@ -1,8 +1,14 @@
 #pragma once
-// Values of named cell fields at points, shared by probes and lineSample:
-// the value of the containing cell, corrected to the point with the cell's
-// Gauss gradient (phi_C + grad phi_C . (x - C)), so that samples are second
-// order. Columns are per component for vectors (U_x, U_y, U_z).
+// Values of named cell fields at points, shared by probes and lineSample, by
+// the function's "interpolation":
+//   cell     the value of the containing cell;
+//   linear   corrected to the point with the cell's Gauss gradient,
+//            phi_C + grad phi_C . (x - C): second order;
+//   limited  (default) linear, clipped to the range of the cell and its face
+//            neighbours, so a bounded field (alpha) reads no 1.19 beside a
+//            cell of 0.999; still second order where the field is smooth.
+// The gradient is computed in the sampled cells only. Columns are per
+// component for vectors (U_x, U_y, U_z).
 #include "fields/FieldStore.hpp"
 #include "dictionary/Dict.hpp"
 #include "mesh/PolyMesh.hpp"
@@ -24,14 +30,19 @@ public:
     /// Values per point: for each field, 1 or 3 components.
     std::vector<std::vector<double>> sample() const;
     const std::vector<Vec3>& points() const { return points_; }
+    /// The "interpolation" key, for the functions' parameter specs.
+    static void declare(ParamSpec& spec);
 
 private:
+    enum class Interpolation { cell, linear, limited };
+    template <class Value, class FaceValue> double at(std::size_t point, Value value, FaceValue faceValue) const;
 
     const mesh::PolyMesh& mesh_;
     const fields::FieldStore& store_;
     std::vector<std::string> fields_;
     std::vector<Vec3> points_;
     std::vector<Index> cells_;
+    Interpolation interpolation_;
 };
 
 }  // namespace numels::functions

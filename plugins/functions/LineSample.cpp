@@ -15,6 +15,7 @@ ParamSpec LineSample::parameters() {
         .required("start", ParamType::vector, "m", "first point of the line")
         .required("end", ParamType::vector, "m", "last point of the line")
         .optional("nPoints", ParamType::integer, 100, "", "number of points, ends included");
+    FieldSampler::declare(s);
     return s;
 }
 

@@ -16,6 +16,7 @@ ParamSpec Probes::parameters() {
     ParamSpec s = algorithm::functionParameters();
     s.required("fields", ParamType::stringList, "", "fields to sample")
         .required("points", ParamType::any, "m", "list of points [[x, y, z], ...]");
+    FieldSampler::declare(s);
     return s;
 }
 

@@ -70,6 +70,37 @@ TEST_F(FunctionFixture, ProbesWriteOneRowAStepWithGradientCorrectedValues) {
     EXPECT_NEAR(std::stod(row1.substr(row1.find(',') + 1)), 2 * 0.42 + 3 * 0.37, 1e-12);
 }
 
+// The value a probe reads at `x` with an interpolation.
+double probeValue(FunctionFixture& fx, const std::string& interpolation, const Vec3& x) {
+    auto probes = fx.make(R"({"type": "probes", "name": "q", "fields": ["phi"], "interpolation": ")" + interpolation +
+                          R"(", "points": [[)" + std::to_string(x.x()) + "," + std::to_string(x.y()) + ",0.05]]}");
+    probes->execute(0.0, true);
+    probes.reset();
+    std::ifstream in(fx.dir / "history" / "q.csv");
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    return std::stod(row.substr(row.find(',') + 1));
+}
+
+TEST_F(FunctionFixture, LimitedInterpolationStaysWithinTheNeighbouringCells) {
+    // A step from 0 to 1 across x = 0.5 (a volume fraction's interface): the
+    // linear sample overshoots beside the step, the limited one does not.
+    for (Index c = 0; c < mesh->nCells(); ++c) phi[c] = mesh->geometry().C[c].x() < 0.5 ? 1.0 : 0.0;
+    phi.correctBoundary();
+    const double linear = probeValue(*this, "linear", Vec3(0.42, 0.25, 0.05));
+    const double limited = probeValue(*this, "limited", Vec3(0.42, 0.25, 0.05));
+    const double cell = probeValue(*this, "cell", Vec3(0.42, 0.25, 0.05));
+    EXPECT_GT(linear, 1.0);  // the cell centre is at 0.45: the gradient extrapolates past 1
+    EXPECT_LE(limited, 1.0);
+    EXPECT_GE(limited, 0.0);
+    EXPECT_EQ(cell, 1.0);
+}
+
+TEST_F(FunctionFixture, LimitedInterpolationIsLinearWhereTheFieldIsSmooth) {
+    EXPECT_NEAR(probeValue(*this, "limited", Vec3(0.42, 0.37, 0.05)), 2 * 0.42 + 3 * 0.37, 1e-12);
+}
+
 TEST_F(FunctionFixture, ResidualsWriteTheLatestSolveOfEachEquation) {
     linear::SolveStats p{7, 0.5, 2e-9, true};
     store.addSolveStats("p", &p);
