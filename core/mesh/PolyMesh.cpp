@@ -15,6 +15,11 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, CompactList faces, std::vector<Inde
     if (!neighbour_.empty()) nCells_ = std::max(nCells_, *std::max_element(neighbour_.begin(), neighbour_.end()) + 1);
     checkTopology();
     buildCellFaces();
+    // Patch of each boundary face, for per-face look-ups without a scan.
+    boundaryPatch_.assign(static_cast<std::size_t>(nFaces() - nInternalFaces()), -1);
+    for (std::size_t i = 0; i < patches_.size(); ++i)
+        for (Index f = patches_[i].start; f < patches_[i].start + patches_[i].size; ++f)
+            if (f >= nInternalFaces() && f < nFaces()) boundaryPatch_[f - nInternalFaces()] = static_cast<Index>(i);
     geometry_.compute(points_, faces_, owner_, neighbour_, nCells_, cyclic_.faces, cyclic_.shift);
 }
 
@@ -105,9 +110,8 @@ Index PolyMesh::findPatch(const std::string& name) const {
 }
 
 Index PolyMesh::patchOfFace(Index face) const {
-    for (std::size_t i = 0; i < patches_.size(); ++i)
-        if (face >= patches_[i].start && face < patches_[i].start + patches_[i].size) return static_cast<Index>(i);
-    return -1;
+    if (face < nInternalFaces() || face >= nFaces()) return -1;
+    return boundaryPatch_[face - nInternalFaces()];
 }
 
 std::vector<std::string> PolyMesh::patchNames() const {

@@ -73,6 +73,7 @@ private:
     Index nCells_ = 0;
     CompactList cellFaces_;
     CyclicFaces cyclic_;
+    std::vector<Index> boundaryPatch_;  ///< patch of each boundary face
     MeshGeometry geometry_;
 };
 
