@@ -9,8 +9,8 @@ namespace numels::boundary {
 template <class T>
 InletOutlet<T>::InletOutlet(const fields::PatchContext& context, const Dict& dict)
     : fields::PatchField<T>(context), inletValue_(fields::readValue<T>(dict, "inletValue")),
-      fluxName_(dict.get<std::string>("flux")) {
-    if (!this->fields_.hasFaceScalar(fluxName_)) this->fields_.faceScalar(fluxName_);  // throws, listing the known ones
+      fluxName_(dict.get<std::string>("flux")),
+      flux_(&this->fields_.faceScalar(fluxName_)) {  // an unknown name throws, listing the known ones
     std::fill(this->values_.begin(), this->values_.end(), inletValue_);
 }
 
@@ -22,7 +22,7 @@ template <class T> ParamSpec InletOutlet<T>::parameters() {
 }
 
 template <class T> bool InletOutlet<T>::inflow(Index i) const {
-    return this->fields_.faceScalar(fluxName_)[this->patch().start + i] < 0.0;
+    return (*flux_)[this->patch().start + i] < 0.0;  // the flux found once, not by name per face
 }
 
 template <class T> void InletOutlet<T>::evaluate(std::span<const T> cellValues) {

@@ -4,6 +4,9 @@
 //   "outlet": {"alpha": {"type": "inletOutlet", "inletValue": 0}}
 #include "fields/PatchField.hpp"
 
+#include <string>
+#include <vector>
+
 namespace numels::boundary {
 
 template <class T> class InletOutlet : public fields::PatchField<T> {
@@ -18,6 +21,7 @@ private:
     bool inflow(Index i) const;
     T inletValue_;
     std::string fluxName_;
+    const std::vector<double>* flux_;  ///< the run's face flux of that name, over all faces
 };
 
 }  // namespace numels::boundary
