@@ -77,7 +77,7 @@ bool RunOutput::wants(const std::string& field) const {
     return std::find(fields_.begin(), fields_.end(), field) != fields_.end();
 }
 
-void RunOutput::open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir) {
+std::string RunOutput::open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir) {
     std::string removed;
     if (!restart)
         for (const auto& old : {dir_, checkpointDir})
@@ -87,10 +87,10 @@ void RunOutput::open(io::Log& log, bool restart, const std::filesystem::path& ch
             }
     std::filesystem::create_directories(dir_ / "vtk");
     log.open(dir_ / "log.txt", restart);
-    if (!removed.empty()) log.info("fresh run: removed the earlier run's " + removed);
     lastCheckpoint_ = wallSeconds();
     vtk_ = std::make_unique<io::VtkWriter>(mesh_);
     pvd_ = std::make_unique<io::PvdWriter>(dir_ / "case.pvd");
+    return removed.empty() ? "" : "fresh run: removed the earlier run's " + removed;
 }
 
 void RunOutput::writeFields(double time, const std::vector<io::CellArray>& arrays) {

@@ -43,8 +43,9 @@ public:
     /// Create the output folder and open the log; called when the run starts
     /// (not by `check`). A fresh run first removes what an earlier run left in
     /// output/ and checkpoint/ (`checkpointDir`), so that no stale file is mixed
-    /// with its own; a restart keeps them and appends.
-    void open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir);
+    /// with its own; a restart keeps them and appends. Returns a line for the
+    /// log saying what was removed ("" if nothing).
+    std::string open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir);
     /// The counters a checkpoint keeps (writes so far), and their restoration.
     nlohmann::json state() const;
     void restore(const nlohmann::json& state);

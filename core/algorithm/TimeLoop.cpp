@@ -156,8 +156,10 @@ void TimeLoop::afterStep() {
     outputSeconds_ += seconds(t0, Clock::now());
 }
 
-void TimeLoop::run() {
-    output_.open(log_, restart_, checkpointDir_);
+void TimeLoop::run(const std::vector<std::string>& header) {
+    const std::string removed = output_.open(log_, restart_, checkpointDir_);
+    for (const auto& line : header) log_.info(line);
+    if (!removed.empty()) log_.info(removed);
     for (const auto& line : case_.dict().notes().lines) log_.info("default: " + line);
     std::vector<std::string> columns{"t [s]", "deltaT [s]", "Courant"};
     if (outer_.maxPasses() > 1) columns.push_back("outer passes");

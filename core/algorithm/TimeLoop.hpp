@@ -41,8 +41,9 @@ public:
     /// a large mesh): the time and output sections' keys and the model's name.
     static void checkBeforeMesh(const Case& c);
 
-    /// The time loop to endTime (or a steady state) with output and checkpoints.
-    void run();
+    /// The time loop to endTime (or a steady state) with output and checkpoints;
+    /// `header` lines open the log (version, command line, case, date).
+    void run(const std::vector<std::string>& header = {});
     /// One time step without output; false once endTime or a steady state is reached.
     bool step();
 

@@ -88,7 +88,11 @@ int dispatch(int argc, char** argv) {
 
     if (command == "list") return listCommand(args, std::cout);
     if (command == "check") return checkCommand(parseCaseArguments(args, command), loader);
-    if (command == "run") return runCommand(parseCaseArguments(args, command), loader);
+    if (command == "run") {
+        CaseArguments a = parseCaseArguments(args, command);
+        for (int i = 0; i < argc; ++i) a.commandLine += (i ? " " : "") + std::string(argv[i]);
+        return runCommand(a, loader);
+    }
     throw InputError("unknown command \"" + command + "\"\n" + usage);
 }
 

@@ -4,9 +4,11 @@
 #include "algorithm/Case.hpp"
 #include "algorithm/StopRequest.hpp"
 #include "algorithm/TimeLoop.hpp"
+#include "Help.hpp"
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
 
+#include <ctime>
 #include <iostream>
 
 namespace numels::cli {
@@ -44,8 +46,17 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     io::Log log;
     algorithm::TimeLoop loop(c, *mesh, c.dir() / "output", log, args.restart);
     algorithm::installStopHandlers();
+    // The log's header: what ran, on what, when.
+    const std::time_t now = std::time(nullptr);
+    char date[64];
+    std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
+    std::string version = versionText();
+    if (!version.empty() && version.back() == '\n') version.pop_back();
+    const std::vector<std::string> header{version, "command: " + args.commandLine,
+                                          "case: " + std::filesystem::absolute(c.dir()).string(),
+                                          std::string("date: ") + date, "threads: 1"};
     try {
-        loop.run();
+        loop.run(header);
     } catch (const algorithm::StopRequested&) {
         throw;  // the time loop logged it
     } catch (const RunError&) {

@@ -12,6 +12,7 @@ struct CaseArguments {
     std::filesystem::path casePath;
     std::vector<std::string> overrides;
     bool restart = false;  ///< run: continue from CASE/checkpoint
+    std::string commandLine;  ///< as typed, for the log's header
 };
 
 int checkCommand(const CaseArguments& args, registry::PluginLoader& loader);

@@ -29,6 +29,8 @@ status=$?
 grep -q "run stopped by SIG$sig at step" "$work/stderr" || fail "stderr does not say so: $(cat "$work/stderr")"
 grep -q "run stopped: SIG$sig at step" "$work/case/output/log.txt" || fail "log.txt does not say so"
 [ -f "$work/case/checkpoint/state.bin" ] || fail "no checkpoint written"
+grep -q "^numels [0-9.]* (git" "$work/case/output/log.txt" || fail "log.txt has no version header"
+grep -q "^command: .*numels run $work/case" "$work/case/output/log.txt" || fail "log.txt has no command line"
 for csv in "$work"/case/output/history/*.csv; do
     columns=$(head -1 "$csv" | awk -F, '{print NF}')
     awk -F, -v n="$columns" 'NF != n { bad = 1 } END { exit bad }' "$csv" || fail "$(basename "$csv") has a cut row"
