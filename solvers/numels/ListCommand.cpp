@@ -2,7 +2,10 @@
 
 #include "InputError.hpp"
 #include "dictionary/Suggest.hpp"
+#include "algorithm/Case.hpp"
+#include "algorithm/RunOutput.hpp"
 #include "registry/Catalogue.hpp"
+#include "time/TimeControl.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -48,6 +51,7 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
                 out << "  " << (variant.empty() ? "" : variant + ": ") << dictionary::joinNames(names) << '\n';
             }
         }
+        out << "sections (numels list SECTION): case, output, time\n";
         return 0;
     }
     // A family is also found under the case.json key that names its plugins
@@ -55,12 +59,22 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
     static const std::map<std::string, std::string> keyNames{
         {"functions", "function"}, {"solvers", "linearSolver"}, {"mesh", "meshSource"},  {"velocity", "velocityField"},
         {"regions", "region"},     {"physics", "model"},        {"models", "model"},     {"displacement", "pointDisplacement"}};
+    // Sections whose keys do not depend on the model are listed like a plugin's parameters.
+    const std::map<std::string, std::pair<std::string, dictionary::ParamSpec>> sections{
+        {"case", {"the top-level sections of case.json", algorithm::Case::sections()}},
+        {"time", {"time control (the time section)", time::TimeControl::parameters()}},
+        {"output", {"what a run writes (the output section)", algorithm::RunOutput::parameters({})}}};
+    if (const auto section = sections.find(args[0]); section != sections.end() && args.size() == 1) {
+        out << section->first << ": " << section->second.first << '\n';
+        printParams({section->first, section->second.first, &section->second.second, ""}, out);
+        return 0;
+    }
     const auto alias = keyNames.find(args[0]);
     const std::string family = families.count(args[0]) == 0 && alias != keyNames.end() ? alias->second : args[0];
     const auto it = families.find(family);
     if (it == families.end())
         throw InputError("unknown family \"" + args[0] + "\";" + dictionary::didYouMean(args[0], familyNames) +
-                         "\n  families: " + dictionary::joinNames(familyNames));
+                         "\n  families: " + dictionary::joinNames(familyNames) + "\n  sections: case, output, time");
     if (args.size() == 1) {
         for (const auto& [variant, lister] : it->second.variants) {
             if (!variant.empty()) out << variant << ":\n";

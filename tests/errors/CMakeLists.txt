@@ -139,3 +139,5 @@ numels_error_test(boundaryPatternsOverlap "patch \"inlet\" matches both \"[(]in[
                   check ${base} "--set=boundary={\"(in|out)let\":{\"alpha\":\"zeroGradient\"},\"in.*\":{\"alpha\":\"zeroGradient\"},\"walls\":{\"alpha\":\"zeroGradient\"}}")
 numels_error_test(boundaryPatternMatchesNothing "the pattern \"wal[.][*]s2\" matches no patch"
                   check ${base} "--set=boundary={\"wal.*s2\":{\"alpha\":\"zeroGradient\"},\"inlet\":{\"alpha\":\"zeroGradient\"}}")
+add_test(NAME errors.listSectionKeys COMMAND ${expectSuccess} "writeControl +one of +\"adjustableRunTime\"" ${numels} list time)
+set_tests_properties(errors.listSectionKeys PROPERTIES LABELS "errors;quick")
