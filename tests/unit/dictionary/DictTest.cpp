@@ -1,3 +1,4 @@
+#include "DictTestSupport.hpp"
 #include "dictionary/Dict.hpp"
 
 #include "Types.hpp"
@@ -13,23 +14,8 @@ namespace {
 
 using testing::HasSubstr;
 
-Dict sample() {
-    return Dict::parse(R"({
-  "mesh": {"type": "block", "blocks": [{"min": [0, 0, 0], "max": [1, 1, 0.1], "cells": [4, 4, 1]}]},
-  "time": {"endTime": 2.0, "deltaT": 0.01},
-  "schemes": {"convection": {"alpha": "CICSAM"}}
-})",
-                       "case.json");
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+Dict sample() { return test::sampleCase(); }
+using test::errorOf;
 
 TEST(Dict, ReadsTypedValuesByKeyPath) {
     const Dict d = sample();

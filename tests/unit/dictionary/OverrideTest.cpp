@@ -1,5 +1,6 @@
 // `--set KEY=VALUE`: the key grammar, JSON values with hints, and errors in
 // overridden values that name the override rather than case.json.
+#include "DictTestSupport.hpp"
 #include "dictionary/Dict.hpp"
 #include "dictionary/Override.hpp"
 
@@ -14,22 +15,8 @@ namespace {
 using testing::HasSubstr;
 using testing::StartsWith;
 
-Dict sample() {
-    return Dict::parse(R"({
-  "mesh": {"type": "block", "blocks": [{"min": [0, 0, 0], "max": [1, 1, 0.1], "cells": [4, 4, 1]}]},
-  "time": {"endTime": 2.0, "deltaT": 0.01}
-})",
-                       "case.json");
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+Dict sample() { return test::sampleCase(); }
+using test::errorOf;
 
 TEST(Override, MalformedKeysAreRejectedQuotingTheArgument) {
     const std::vector<std::pair<std::string, std::string>> cases = {

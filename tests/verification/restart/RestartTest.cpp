@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 namespace numels::verification {
@@ -66,27 +67,37 @@ std::filesystem::path freshDir(const std::string& name) {
     return testFolder() / name / "output";  // the test's own folder, new for each test
 }
 
+// A case run to t = 1 in one go (`whole`) and as a run to t = 0.5 that leaves
+// stray rows in `histories`, restarted to t = 1 (`restarted`).
+template <class Run> struct WholeAndRestarted {
+    std::filesystem::path wholeDir, partsDir;
+    std::unique_ptr<Run> whole, restarted;
+
+    WholeAndRestarted(const std::string& caseName, const std::vector<std::string>& set,
+                      const std::vector<std::string>& histories)
+        : wholeDir(freshDir(caseName + "Whole")), partsDir(freshDir(caseName + "Parts")) {
+        whole = std::make_unique<Run>(caseName, set, wholeDir);
+        whole->loop->run();
+        auto first = set;
+        first.push_back("time.endTime=0.5");
+        {
+            Run part(caseName, first, partsDir);
+            part.loop->run();
+        }
+        for (const auto& h : histories) addStrayRow(partsDir / "history" / h);
+        restarted = std::make_unique<Run>(caseName, set, partsDir, true);
+        EXPECT_DOUBLE_EQ(restarted->loop->time().time(), 0.5);
+        restarted->loop->run();
+        for (const auto& h : histories) expectSameHistory(wholeDir / "history" / h, partsDir / "history" / h);
+    }
+};
+
 TEST(Restart, CavityReproducesTheUninterruptedRun) {
     const std::vector<std::string> set{"mesh.blocks.0.cells=[24,24,1]", "time.endTime=1", "time.writeInterval=0.25",
                                        "solvers.steadyTolerance=0", "output.functions=[{\"type\":\"residuals\",\"name\":\"residuals\"}]"};
-    const auto whole = freshDir("cavityWhole"), parts = freshDir("cavityParts");
-    FlowRun a("cavity", set, whole);
-    a.loop->run();
-
-    auto first = set;
-    first.push_back("time.endTime=0.5");
-    {
-        FlowRun b("cavity", first, parts);
-        b.loop->run();
-    }
-    addStrayRow(parts / "history" / "solver.csv");
-    addStrayRow(parts / "history" / "residuals.csv");
-    FlowRun c("cavity", set, parts, true);
-    EXPECT_DOUBLE_EQ(c.loop->time().time(), 0.5);
-    c.loop->run();
-
-    expectSameHistory(whole / "history" / "solver.csv", parts / "history" / "solver.csv");
-    expectSameHistory(whole / "history" / "residuals.csv", parts / "history" / "residuals.csv");
+    const WholeAndRestarted<FlowRun> runs("cavity", set, {"solver.csv", "residuals.csv"});
+    const FlowRun &a = *runs.whole, &c = *runs.restarted;
+    const auto& parts = runs.partsDir;
     double worst = 0;
     for (Index k = 0; k < a.mesh->nCells(); ++k) {
         worst = std::max(worst, (a.solver->U()[k] - c.solver->U()[k]).norm());
@@ -108,22 +119,8 @@ TEST(Restart, ShearFlowReproducesTheUninterruptedRun) {
     const std::vector<std::string> set{
         "mesh.blocks.0.cells=[32,32,1]", "time.endTime=1", "time.writeInterval=0.25",
         "output.functions=[{\"type\":\"probes\",\"name\":\"probe\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.6,0.005]]}]"};
-    const auto whole = freshDir("shearWhole"), parts = freshDir("shearParts");
-    AlphaRun a("shearFlow", set, whole);
-    a.loop->run();
-
-    auto first = set;
-    first.push_back("time.endTime=0.5");
-    {
-        AlphaRun b("shearFlow", first, parts);
-        b.loop->run();
-    }
-    addStrayRow(parts / "history" / "alpha.csv");
-    AlphaRun c("shearFlow", set, parts, true);
-    c.loop->run();
-
-    expectSameHistory(whole / "history" / "alpha.csv", parts / "history" / "alpha.csv");
-    expectSameHistory(whole / "history" / "probe.csv", parts / "history" / "probe.csv");
+    const WholeAndRestarted<AlphaRun> runs("shearFlow", set, {"alpha.csv", "probe.csv"});
+    const AlphaRun &a = *runs.whole, &c = *runs.restarted;
     double worst = 0;
     for (Index k = 0; k < a.mesh->nCells(); ++k) worst = std::max(worst, std::abs(a.solver->alpha()[k] - c.solver->alpha()[k]));
     EXPECT_LT(worst, 1e-12);
