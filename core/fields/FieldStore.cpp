@@ -42,6 +42,12 @@ const std::vector<double>& FieldStore::faceScalar(const std::string& name) const
     return *it->second;
 }
 
+const Gravity& FieldStore::gravity(const std::string& who) const {
+    if (!hasGravity_)
+        throw InputError(who + " needs gravity, which this solver mode does not have (physics.model \"twoPhase\" has it)");
+    return gravity_;
+}
+
 const linear::SolveStats& FieldStore::solveStats(const std::string& equation) const {
     const auto it = solves_.find(equation);
     if (it == solves_.end()) missing(solves_, "solved equation", equation);

@@ -17,6 +17,18 @@ namespace numels::fields {
 
 template <class T> class CellField;
 
+/// Gravity of a run with a free surface, for the conditions and functions
+/// that need heights: g [m/s2] and the still-water level h_ref [m] measured
+/// against g, so that the hydrostatic head g.x - g.x_ref is gh(x) (zero on
+/// the still-water level, interFoam's gh with hRef).
+struct Gravity {
+    Vec3 g = Vec3::Zero();
+    double referenceLevel = 0;
+    double gh(const Vec3& x) const { return g.dot(x) + g.norm() * referenceLevel; }
+    /// The unit vector against gravity ("up").
+    Vec3 up() const { return -g.normalized(); }
+};
+
 class NUMELS_API FieldStore {
 public:
     void addScalar(const std::string& name, const CellField<double>* f) { scalars_[name] = f; }
@@ -36,6 +48,12 @@ public:
     bool hasFaceScalar(const std::string& name) const { return faceScalars_.count(name) > 0; }
     bool hasScalar(const std::string& name) const { return scalars_.count(name) > 0; }
     bool hasVector(const std::string& name) const { return vectors_.count(name) > 0; }
+
+    /// Set by a mode with gravity (twoPhase); `who` names the asker in the
+    /// error when there is none ("interfaceHeight").
+    void setGravity(const Gravity& gravity) { gravity_ = gravity; hasGravity_ = true; }
+    bool hasGravity() const { return hasGravity_; }
+    const Gravity& gravity(const std::string& who) const;
     /// Names of the cell fields, scalar and vector, sorted.
     std::vector<std::string> cellFieldNames() const;
 
@@ -44,6 +62,8 @@ private:
     std::map<std::string, const CellField<Vec3>*> vectors_;
     std::map<std::string, const std::vector<double>*> faceScalars_;
     std::map<std::string, const linear::SolveStats*> solves_;
+    Gravity gravity_;
+    bool hasGravity_ = false;
 };
 
 }  // namespace numels::fields
