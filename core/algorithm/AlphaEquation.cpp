@@ -1,7 +1,11 @@
 #include "algorithm/AlphaEquation.hpp"
 
+#include "InputError.hpp"
+#include "dictionary/Suggest.hpp"
+#include "fvm/ConvectionScheme.hpp"
 #include "fvm/FluxSums.hpp"
 #include "fvm/GaussGradient.hpp"
+#include "fvm/VofScheme.hpp"
 #include "mesh/PolyMesh.hpp"
 
 #include <chrono>
@@ -13,6 +17,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 }  // namespace
+
+// alpha's scheme: a vof scheme, or else a (bounded) convection scheme.
+std::unique_ptr<fvm::FaceInterpolation> makeAlphaScheme(const mesh::PolyMesh& mesh, const Dict& d) {
+    const std::string name = registry::typeOf(d, "vof scheme");
+    const auto& vof = registry::Registry<fvm::VofScheme>::instance();
+    const auto& convection = registry::Registry<fvm::ConvectionScheme>::instance();
+    if (vof.has(name)) return vof.create({mesh}, d);
+    if (convection.has(name)) return convection.create({mesh}, d);
+    std::vector<std::string> all = vof.names();
+    for (const auto& n : convection.names()) all.push_back(n);
+    const Dict where = d.isString() ? d : d.sub("type");
+    where.fail("unknown scheme \"" + name + "\" for alpha;" + dictionary::didYouMean(name, all) + "\n  " +
+               vof.validNamesLine() + "\n  " + convection.validNamesLine());
+}
 
 ParamSpec AlphaEquation::parameters() {
     ParamSpec s;

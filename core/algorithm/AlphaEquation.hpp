@@ -23,6 +23,10 @@
 
 namespace numels::algorithm {
 
+/// alpha's face interpolation by name: a vof scheme (CICSAM, HRIC) or a
+/// (bounded) convection scheme; a misspelt name lists both families.
+NUMELS_API std::unique_ptr<fvm::FaceInterpolation> makeAlphaScheme(const mesh::PolyMesh& mesh, const Dict& d);
+
 class NUMELS_API AlphaEquation {
 public:
     /// `settings` is the validated solvers.alpha section (parameters()).

@@ -32,20 +32,6 @@ double thetaOf(const std::string& timeScheme) {
     return 0.5;  // CrankNicolson
 }
 
-// alpha's scheme: a vof scheme, or else a (bounded) convection scheme.
-std::unique_ptr<fvm::FaceInterpolation> makeAlphaScheme(const mesh::PolyMesh& mesh, const Dict& d) {
-    const std::string name = registry::typeOf(d, "vof scheme");
-    const auto& vof = registry::Registry<fvm::VofScheme>::instance();
-    const auto& convection = registry::Registry<fvm::ConvectionScheme>::instance();
-    if (vof.has(name)) return vof.create({mesh}, d);
-    if (convection.has(name)) return convection.create({mesh}, d);
-    std::vector<std::string> all = vof.names();
-    for (const auto& n : convection.names()) all.push_back(n);
-    const Dict where = d.isString() ? d : d.sub("type");
-    where.fail("unknown scheme \"" + name + "\" for alpha;" + dictionary::didYouMean(name, all) + "\n  " +
-               vof.validNamesLine() + "\n  " + convection.validNamesLine());
-}
-
 }  // namespace
 
 ParamSpec AlphaTransport::physicsParameters() {

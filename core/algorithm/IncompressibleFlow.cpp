@@ -21,21 +21,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-// Velocity components a 2-D mesh solves: all but the direction its empty patches face.
-std::vector<int> solvedDirections(const mesh::PolyMesh& mesh) {
-    Vec3 solve = Vec3::Ones();
-    for (const auto& p : mesh.patches())
-        if (p.type == mesh::PatchType::empty && p.size > 0) {
-            const Vec3 n = mesh.geometry().Sf[p.start].cwiseAbs() / mesh.geometry().magSf[p.start];
-            for (int k = 0; k < 3; ++k)
-                if (n[k] > 0.9) solve[k] = 0;
-        }
-    std::vector<int> out;
-    for (int k = 0; k < 3; ++k)
-        if (solve[k] > 0) out.push_back(k);
-    return out;
-}
-
 }  // namespace
 
 ParamSpec IncompressibleFlow::physicsParameters() {
@@ -176,11 +161,7 @@ double IncompressibleFlow::flowPass(int) {
     momentum_->predict(flux_, nuFace_, acceleration_, dt);
     const auto t1 = Clock::now();
     pressure_->correct(U_, acceleration_, pressureCoefficient_, 1.0 / rho_, dt, flux_);
-    // The unsolved direction of a 2-D case stays exactly zero.
-    const auto& solved = momentum_->directions();
-    for (int k = 0; k < 3; ++k)
-        if (std::find(solved.begin(), solved.end(), k) == solved.end())
-            for (Index c = 0; c < mesh_.nCells(); ++c) U_[c][k] = 0.0;
+    momentum_->zeroUnsolved(U_);  // the unsolved direction of a 2-D case stays exactly zero
     U_.correctBoundary();
     momentum_->syncComponents();
     momentumSeconds_ += seconds(t0, t1);

@@ -3,11 +3,32 @@
 #include "fields/ComponentPatchField.hpp"
 #include "fvm/ConvectionKernels.hpp"
 #include "fvm/ConvectionMatrix.hpp"
+#include "fvm/FluxSums.hpp"
 #include "mesh/PolyMesh.hpp"
 
 #include <algorithm>
 
 namespace numels::algorithm {
+
+std::vector<int> solvedDirections(const mesh::PolyMesh& mesh) {
+    Vec3 solve = Vec3::Ones();
+    for (const auto& p : mesh.patches())
+        if (p.type == mesh::PatchType::empty && p.size > 0) {
+            const Vec3 n = mesh.geometry().Sf[p.start].cwiseAbs() / mesh.geometry().magSf[p.start];
+            for (int k = 0; k < 3; ++k)
+                if (n[k] > 0.9) solve[k] = 0;
+        }
+    std::vector<int> out;
+    for (int k = 0; k < 3; ++k)
+        if (solve[k] > 0) out.push_back(k);
+    return out;
+}
+
+void MomentumPredictor::zeroUnsolved(fields::CellField<Vec3>& U) const {
+    for (int k = 0; k < 3; ++k)
+        if (std::find(directions_.begin(), directions_.end(), k) == directions_.end())
+            for (Index c = 0; c < mesh_.nCells(); ++c) U[c][k] = 0.0;
+}
 
 MomentumPredictor::MomentumPredictor(fields::CellField<Vec3>& U, std::unique_ptr<fvm::ConvectionScheme> convection,
                                      const fvm::GradientScheme& gradient, const fvm::Laplacian& laplacian,
@@ -29,6 +50,7 @@ MomentumPredictor::MomentumPredictor(fields::CellField<Vec3>& U, std::unique_ptr
     for (auto* v : {&div_, &work_, &x_}) v->assign(nC, 0.0);
     inflow_.assign(mesh_.nFaces() - mesh_.nInternalFaces(), 0.0);
     gradComponent_.assign(nC, Vec3::Zero());
+    netMass_.assign(nC, 0.0);
 }
 
 void MomentumPredictor::syncComponents() {
@@ -50,6 +72,8 @@ void MomentumPredictor::beginStep(std::span<const double> flux, std::span<const 
     const Index nC = mesh_.nCells();
     for (int k = 0; k < 3; ++k) std::copy(component_[k]->values().begin(), component_[k]->values().end(), old_[k].begin());
     if (theta_ >= 1.0) return;
+    const bool convectiveForm = !density_.empty();
+    if (convectiveForm) fvm::netOutflow(mesh_, flux, netMass_);
     for (int k : directions_) {
         // (1 - theta) [D(u^n) - C(u^n)] with the flux and boundary values of t^n.
         auto& comp = *component_[k];
@@ -58,6 +82,8 @@ void MomentumPredictor::beginStep(std::span<const double> flux, std::span<const 
         fvm::convectiveDivergence(mesh_, flux, comp.values(), beta_, inflow_, div_);
         laplacian_.apply(nuFace, comp, gradComponent_, work_);
         for (Index c = 0; c < nC; ++c) explicitOld_[k][c] = (1.0 - theta_) * (work_[c] - div_[c]);
+        if (convectiveForm)
+            for (Index c = 0; c < nC; ++c) explicitOld_[k][c] += (1.0 - theta_) * old_[k][c] * netMass_[c];
     }
 }
 
@@ -65,15 +91,22 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
                                 std::span<const Vec3> pressureAcceleration, double deltaT) {
     const auto& V = mesh_.geometry().V;
     const Index nC = mesh_.nCells();
+    const bool convectiveForm = !density_.empty();
+    if (convectiveForm) fvm::netOutflow(mesh_, flux, netMass_);
     for (int k : directions_) {
         auto& comp = *component_[k];
         eq_.setZero();
         for (Index c = 0; c < nC; ++c) {
-            eq_.diag[c] = V[c] / deltaT;
-            eq_.source[c] = V[c] / deltaT * old_[k][c] + explicitOld_[k][c] + V[c] * pressureAcceleration[c][k];
+            const double m = convectiveForm ? density_[c] * V[c] : V[c];  // the cell's mass, or volume
+            eq_.diag[c] = m / deltaT;
+            eq_.source[c] = m / deltaT * old_[k][c] + explicitOld_[k][c] + m * pressureAcceleration[c][k];
         }
+        if (!source_.empty())
+            for (Index c = 0; c < nC; ++c) eq_.source[c] += source_[c][k];
         faceWeights(comp, flux, deltaT);
         fvm::addConvection(mesh_, flux, beta_, comp, theta_, eq_);
+        if (convectiveForm)
+            for (Index c = 0; c < nC; ++c) eq_.diag[c] -= theta_ * netMass_[c];
         laplacian_.assemble(nuFace, comp, gradComponent_, eq_, theta_);
         A_.fill(eq_);
         std::copy(comp.values().begin(), comp.values().end(), x_.begin());
@@ -82,6 +115,40 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
     }
     U_.correctBoundary();
     syncComponents();
+}
+
+void MomentumPredictor::transposeViscousTerm(std::span<const double> muFace, std::span<Vec3> result) {
+    const auto& g = mesh_.geometry();
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const Index nC = mesh_.nCells(), nInternal = mesh_.nInternalFaces();
+    for (int k = 0; k < 3; ++k) {
+        gradAll_[k].resize(nC);
+        if (std::find(directions_.begin(), directions_.end(), k) == directions_.end())
+            std::fill(gradAll_[k].begin(), gradAll_[k].end(), Vec3::Zero());
+        else
+            gradient_.gradientOf(*component_[k], gradAll_[k]);
+    }
+    // (grad u)^T_f . S_f = sum_j S_j grad(u_j)_f, with grad(u_j)_f interpolated
+    // inside and the cell's on the boundary.
+    std::fill(result.begin(), result.end(), Vec3::Zero());
+    for (Index f = 0; f < mesh_.nFaces(); ++f) {
+        const Vec3& S = g.Sf[f];
+        const bool internal = f < nInternal;
+        Vec3 t = Vec3::Zero();
+        for (int j = 0; j < 3; ++j) {
+            const Vec3 gf = internal ? Vec3(g.w[f] * gradAll_[j][own[f]] + (1.0 - g.w[f]) * gradAll_[j][nei[f]])
+                                     : gradAll_[j][own[f]];
+            t += S[j] * gf;
+        }
+        t *= muFace[f];
+        result[own[f]] += t;
+        if (internal) result[nei[f]] -= t;
+    }
+    // Keep the unsolved direction of a 2-D case out.
+    for (int k = 0; k < 3; ++k)
+        if (std::find(directions_.begin(), directions_.end(), k) == directions_.end())
+            for (Index c = 0; c < nC; ++c) result[c][k] = 0.0;
 }
 
 }  // namespace numels::algorithm

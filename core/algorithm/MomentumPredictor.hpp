@@ -7,6 +7,15 @@
 // Laplacian of nu per face with the over-relaxed non-orthogonal correction.
 // Inputs per face (F, nu_f) and per cell (a_p = -grad(p)/rho), so two phases
 // only change what the mode passes in.
+//
+// Two phases (setInertia): the equation per volume, with the cell density rho_P,
+// the mass flux m_f for F and mu_f for nu_f, in convective form
+//     rho_P V (u* - u^n)/dt + theta [C_m(u*) - D(u*)] + (1 - theta) [...]^n = rho_P V a_p + S,
+//     C_m(u) = sum_f m_f u_f - u_P sum_f m_f,
+// so a uniform velocity stays uniform whatever the density does, and a cell
+// of water takes the momentum a face brings in proportion to the mass it
+// brings, not to its volume. S is an explicit source (setExplicitSource):
+// the div(mu (grad u)^T) of a variable viscosity (transposeViscousTerm).
 #include "Export.hpp"
 #include "fields/CellField.hpp"
 #include "fvm/ConvectionScheme.hpp"
@@ -21,6 +30,9 @@
 #include <vector>
 
 namespace numels::algorithm {
+
+/// Velocity components a mesh solves: all but the direction its empty patches face (2-D).
+NUMELS_API std::vector<int> solvedDirections(const mesh::PolyMesh& mesh);
 
 class NUMELS_API MomentumPredictor {
 public:
@@ -40,7 +52,19 @@ public:
     /// Copies U into the component fields (after U changed elsewhere).
     void syncComponents();
 
+    /// Solve per volume with this cell density [kg/m3] (the span is read at
+    /// every step and must outlive the predictor); flux and nuFace are then
+    /// the mass flux [kg/s] and mu per face [Pa s].
+    void setInertia(std::span<const double> cellDensity) { density_ = cellDensity; }
+    /// An explicit force per cell [N], added to every predict (outlives it).
+    void setExplicitSource(std::span<const Vec3> source) { source_ = source; }
+    /// sum_f mu_f (grad u)^T_f . S_f per cell [N]: the part of the viscous
+    /// stress a constant viscosity does not see, from the latest U.
+    void transposeViscousTerm(std::span<const double> muFace, std::span<Vec3> result);
+
     const std::vector<int>& directions() const { return directions_; }
+    /// Sets the unsolved component of a 2-D case exactly to zero in U.
+    void zeroUnsolved(fields::CellField<Vec3>& U) const;
     const linear::SolveStats& stats() const { return stats_; }
     const linear::SolveStats* statsPointer() const { return &stats_; }
 
@@ -62,6 +86,10 @@ private:
     std::array<std::vector<double>, 3> old_, explicitOld_;
     std::vector<double> beta_, div_, work_, x_, inflow_;
     std::vector<Vec3> gradComponent_;
+    std::array<std::vector<Vec3>, 3> gradAll_;
+    std::vector<double> netMass_;
+    std::span<const double> density_;
+    std::span<const Vec3> source_;
     linear::SolveStats stats_{};
 };
 

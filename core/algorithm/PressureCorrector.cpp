@@ -36,6 +36,9 @@ PressureCorrector::PressureCorrector(fields::CellField<double>& p, const fvm::Gr
     fluxHat_.assign(nF, 0.0);
     lapFlux_.assign(nF, 0.0);
     gradP_.assign(nC, Vec3::Zero());
+    ones_.assign(nF, 1.0);
+    faceForce_.assign(nF, 0.0);
+    accelerationNew_.assign(nC, Vec3::Zero());
 }
 
 void PressureCorrector::pressureAcceleration(double inverseRho, std::span<Vec3> acceleration) {
@@ -43,22 +46,23 @@ void PressureCorrector::pressureAcceleration(double inverseRho, std::span<Vec3> 
     for (auto& a : acceleration) a *= -inverseRho;
 }
 
-void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
-                                std::span<const double> faceCoefficient, double inverseRho, double deltaT,
-                                std::span<double> flux) {
+void PressureCorrector::predictedFlux(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
+                                      double deltaT) {
     const auto& g = mesh_.geometry();
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Index nC = mesh_.nCells(), nInternal = mesh_.nInternalFaces(), nF = mesh_.nFaces();
-
     // u^ = u* - dt a_p, on the boundary through U's conditions.
     for (Index c = 0; c < nC; ++c) U[c] -= deltaT * acceleration[c];
     U.correctBoundary();
     for (Index f = 0; f < nInternal; ++f)
         fluxHat_[f] = (g.w[f] * U[own[f]] + (1.0 - g.w[f]) * U[nei[f]]).dot(g.Sf[f]);
     for (Index f = nInternal; f < nF; ++f) fluxHat_[f] = U.boundaryFaceValue(f).dot(g.Sf[f]);
-    fvm::netOutflow(mesh_, fluxHat_, div_);
+}
 
+void PressureCorrector::solve(std::span<const double> faceCoefficient, std::span<double> flux) {
+    const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
+    fvm::netOutflow(mesh_, fluxHat_, div_);
     // -div(k grad p) = -div F^, with the deferred non-orthogonal correction.
     gradient_.gradientOf(p_, gradP_);
     for (int corr = 0; corr <= nNonOrth_; ++corr) {
@@ -81,10 +85,41 @@ void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3
     // The flux the pressure equation made divergence-free: same coefficients and correction.
     laplacian_.faceFlux(faceCoefficient, p_, gradP_, lapFlux_);
     for (Index f = 0; f < nF; ++f) flux[f] = fluxHat_[f] - lapFlux_[f];
+}
 
+void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
+                                std::span<const double> faceCoefficient, double inverseRho, double deltaT,
+                                std::span<double> flux) {
+    predictedFlux(U, acceleration, deltaT);
+    solve(faceCoefficient, flux);
     // u = u^ - dt/rho grad(p).
     gradient_.gradientOf(p_, gradP_);
-    for (Index c = 0; c < nC; ++c) U[c] -= deltaT * inverseRho * gradP_[c];
+    for (Index c = 0; c < mesh_.nCells(); ++c) U[c] -= deltaT * inverseRho * gradP_[c];
+    U.correctBoundary();
+}
+
+void PressureCorrector::faceAcceleration(std::span<const double> inverseRhoFace, std::span<const double> bodyForce,
+                                         const fvm::FaceReconstruction& reconstruction,
+                                         std::span<Vec3> acceleration) {
+    // snGrad(p) |S| with the Laplacian's own face gradient (and correction).
+    gradient_.gradientOf(p_, gradP_);
+    laplacian_.faceFlux(ones_, p_, gradP_, lapFlux_);
+    for (Index f = 0; f < mesh_.nFaces(); ++f) faceForce_[f] = -(lapFlux_[f] + bodyForce[f]) * inverseRhoFace[f];
+    reconstruction.reconstruct(faceForce_, acceleration);
+}
+
+void PressureCorrector::correctBalanced(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
+                                        std::span<const double> faceCoefficient,
+                                        std::span<const double> inverseRhoFace, std::span<const double> bodyForce,
+                                        const fvm::FaceReconstruction& reconstruction, double deltaT,
+                                        std::span<double> flux) {
+    predictedFlux(U, acceleration, deltaT);
+    // Gravity enters as a face flux, where the pressure that holds it acts.
+    for (Index f = 0; f < mesh_.nFaces(); ++f) fluxHat_[f] -= faceCoefficient[f] * bodyForce[f];
+    solve(faceCoefficient, flux);
+    // u = u^ + dt a_P(p), the new acceleration from the same face forces.
+    faceAcceleration(inverseRhoFace, bodyForce, reconstruction, accelerationNew_);
+    for (Index c = 0; c < mesh_.nCells(); ++c) U[c] += deltaT * accelerationNew_[c];
     U.correctBoundary();
 }
 

@@ -12,8 +12,19 @@
 //   u = u^ + dt a_p(p)                  the new cell acceleration from the new p
 // The face coefficient k_f is an input, so variable density only changes
 // what the mode passes in.
+//
+// Balanced force (two phases, p_rgh = p - rho gh): pressure and gravity act
+// on faces, as one face force per volume f_f = -snGrad(p_rgh) - gh_f snGrad(rho),
+// and the cells take their acceleration from the faces (FaceReconstruction):
+//   a_P = reconstruct(f_f |S_f| / rho_f)           (faceAcceleration)
+//   F^  = interpolate(u^).Sf - k_f G_f,            G_f = gh_f snGrad(rho) |S_f|
+//   div(k_f grad p_rgh) = div F^,  F = F^ - k_f snGrad(p_rgh) |S_f|
+//   u   = u^ + dt a_P(p_rgh)
+// Still water is then a discrete solution (u = 0) whatever the density
+// ratio: the face forces cancel face by face and the cells see their sum.
 #include "Export.hpp"
 #include "fields/CellField.hpp"
+#include "fvm/FaceReconstruction.hpp"
 #include "fvm/GradientScheme.hpp"
 #include "fvm/Laplacian.hpp"
 #include "fvm/LduSystem.hpp"
@@ -40,12 +51,31 @@ public:
     void correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration, std::span<const double> faceCoefficient,
                  double inverseRho, double deltaT, std::span<double> flux);
 
+    /// The balanced-force variant: the cell acceleration from the face forces
+    /// (-snGrad(p) |S| - bodyForce) / rho_f; `inverseRhoFace` 1/rho_f,
+    /// `bodyForce` G_f [N/m3 * m2] per face.
+    void faceAcceleration(std::span<const double> inverseRhoFace, std::span<const double> bodyForce,
+                          const fvm::FaceReconstruction& reconstruction, std::span<Vec3> acceleration);
+    /// Projects U as correct() does, with the body force on the faces and the
+    /// cell velocity from the face accelerations (faceCoefficient = dt/rho_f).
+    void correctBalanced(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
+                         std::span<const double> faceCoefficient, std::span<const double> inverseRhoFace,
+                         std::span<const double> bodyForce, const fvm::FaceReconstruction& reconstruction,
+                         double deltaT, std::span<double> flux);
+
+    /// The value pRefCell is pinned to when no boundary fixes the level.
+    void setReferenceValue(double value) { pRefValue_ = value; }
     /// Whether the last solve's boundary conditions fixed the level of p.
     bool pressureFixed() const { return pressureFixed_; }
     const linear::SolveStats& stats() const { return stats_; }
     const linear::SolveStats* statsPointer() const { return &stats_; }
 
 private:
+    /// u^ = u* - dt a, and its face flux into fluxHat_.
+    void predictedFlux(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration, double deltaT);
+    /// Solves -div(k grad p) = -div(fluxHat_), then the corrected flux.
+    void solve(std::span<const double> faceCoefficient, std::span<double> flux);
+
     fields::CellField<double>& p_;
     const mesh::PolyMesh& mesh_;
     const fvm::GradientScheme& gradient_;
@@ -58,8 +88,8 @@ private:
 
     linear::CsrMatrix A_;  ///< kept apart from momentum's: it rarely changes, so a factorisation is reused
     fvm::LduSystem eq_;
-    std::vector<double> div_, x_, fluxHat_, lapFlux_;
-    std::vector<Vec3> gradP_;
+    std::vector<double> div_, x_, fluxHat_, lapFlux_, faceForce_, ones_;
+    std::vector<Vec3> gradP_, accelerationNew_;
     linear::SolveStats stats_{};
 };
 

@@ -61,6 +61,11 @@ public:
 
     /// The largest Courant number of the current flux with time step `deltaT`.
     virtual double courant(double deltaT) = 0;
+    /// The largest Courant number in interface cells (time.maxInterfaceCourant); 0 without an interface.
+    virtual double interfaceCourant(double /*deltaT*/) { return 0.0; }
+    /// The time scale of the stiffest explicit coupling the step must resolve
+    /// (twoPhase: interface gravity, time.maxGravityNumber); 0 without one.
+    virtual double gravityTime() const { return 0.0; }
     /// The outer-corrector settings of this mode (solvers.nOuterCorrectors).
     virtual OuterCorrectors outerCorrectors() const = 0;
 

@@ -46,9 +46,20 @@ void TimeLoop::checkBeforeMesh(const Case& c) {
 bool TimeLoop::step() {
     if (!time_.running() || mode_->steady()) return false;
     const auto start = Clock::now();
-    // 1. The time step, from the Courant number of the current flux.
-    time_.chooseDeltaT(mode_->courant(time_.deltaT()));
+    // 1. The time step, from the Courant numbers of the current flux.
+    time_.chooseDeltaT(mode_->courant(time_.deltaT()), mode_->interfaceCourant(time_.deltaT()), mode_->gravityTime());
     const double t = time_.time(), dt = time_.deltaT();
+    if (!time_.adjustable() && !gravityWarned_ && mode_->gravityTime() > 0 &&
+        dt > 2.0 * mode_->gravityTime()) {
+        gravityWarned_ = true;
+        char line[320];
+        std::snprintf(line, sizeof(line),
+                      "warning: the fixed step %.4g s is past twice the interface gravity time %.4g s: water "
+                      "carried into air cells will not fall back stably and the air moves at about g dt "
+                      "(adjustTimeStep keeps dt below time.maxGravityNumber times it)",
+                      dt, mode_->gravityTime());
+        log_.info(line);
+    }
     if (time_.shortenedFixedStep() && ++shortenedSteps_ <= 3) {
         char line[200];
         std::snprintf(line, sizeof(line),

@@ -82,6 +82,7 @@ private:
     std::unique_ptr<io::CsvHistory> history_;
     double courant_ = 0, startTime_ = 0, startWall_ = 0, outputSeconds_ = 0, stepSeconds_ = 0;
     long steps_ = 0, unconverged_ = 0, shortenedSteps_ = 0;
+    bool gravityWarned_ = false;
 };
 
 }  // namespace numels::algorithm

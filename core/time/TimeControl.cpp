@@ -12,6 +12,13 @@ ParamSpec TimeControl::parameters() {
         .required("writeInterval", ParamType::number, "s", "simulated time between writes")
         .optional("adjustTimeStep", ParamType::boolean, false, "", "adjust deltaT to keep the Courant number at maxCourant")
         .optional("maxCourant", ParamType::number, 0.5, "", "largest Courant number when adjustTimeStep")
+        .optional("maxInterfaceCourant", ParamType::number, "",
+                  "largest Courant number in interface cells (0.01 < alpha < 0.99) when adjustTimeStep; "
+                  "interFoam's maxAlphaCo; by default maxCourant")
+        .optional("maxGravityNumber", ParamType::number, 1.0, "",
+                  "largest dt / t_g, t_g = sqrt(rho2 h / ((rho1 - rho2) g)) with h the smallest cell height: "
+                  "a little water carried into an air cell falls back with a frequency 1/t_g, which the "
+                  "explicit coupling of alpha and the flow follows only up to 2 (twoPhase)")
         .optional("maxDeltaT", ParamType::number, 1e300, "s", "largest time step when adjustTimeStep")
         .choice("writeControl", {"adjustableRunTime", "runTime"}, "adjustableRunTime",
                 "adjustableRunTime: shorten steps to land on write times; runTime: keep the step and write at the "
@@ -28,6 +35,10 @@ TimeControl::TimeControl(const Dict& section) {
     adjust_ = d.get<bool>("adjustTimeStep");
     maxCourant_ = d.get<double>("maxCourant");
     maxDeltaT_ = d.get<double>("maxDeltaT");
+    maxGravityNumber_ = d.get<double>("maxGravityNumber");
+    if (!(maxGravityNumber_ > 0)) d.fail("expected a positive number", "maxGravityNumber");
+    maxInterfaceCourant_ = !d.has("maxInterfaceCourant") ? maxCourant_ : d.get<double>("maxInterfaceCourant");
+    if (!(maxInterfaceCourant_ > 0)) d.fail("expected a positive Courant number", "maxInterfaceCourant");
     landOnWrites_ = d.get<std::string>("writeControl") == "adjustableRunTime";
     if (!(deltaT_ > 0)) d.fail("expected a positive time step", "deltaT");
     if (!(endTime_ > 0)) d.fail("expected a positive end time", "endTime");
@@ -35,13 +46,15 @@ TimeControl::TimeControl(const Dict& section) {
     if (!(maxCourant_ > 0)) d.fail("expected a positive Courant number", "maxCourant");
 }
 
-void TimeControl::chooseDeltaT(double courant) {
+void TimeControl::chooseDeltaT(double courant, double interfaceCourant, double gravityTime) {
     const double previous = deltaT_;
-    if (adjust_ && courant > 0) {
+    if (adjust_ && (courant > 0 || interfaceCourant > 0)) {
         // OpenFOAM's rule: move towards maxCourant, growing at most 20% a step.
-        const double ratio = maxCourant_ / courant;
+        const double ratio = std::min(courant > 0 ? maxCourant_ / courant : 1e300,
+                                      interfaceCourant > 0 ? maxInterfaceCourant_ / interfaceCourant : 1e300);
         deltaT_ = std::min({ratio * deltaT_, (1.0 + 0.1 * ratio) * deltaT_, 1.2 * deltaT_, maxDeltaT_});
     }
+    if (adjust_ && gravityTime > 0) deltaT_ = std::min(deltaT_, maxGravityNumber_ * gravityTime);
     const double target = landOnWrites_ ? std::min(nextWriteTime(), endTime_) : endTime_;
     const double left = target - time_;
     if (adjust_) {
@@ -57,7 +70,7 @@ void TimeControl::chooseDeltaT(double courant) {
         // under 0.1% of the step is taken into this step instead (a step of
         // 1e-8 dt throws the pressure of the projection out by 1e8).
         deltaT_ = left <= nominalDeltaT_ * (1.0 + 1e-3) ? left : nominalDeltaT_;
-        shortened_ = deltaT_ != nominalDeltaT_;
+        shortened_ = deltaT_ < nominalDeltaT_ * (1.0 - 1e-9);  // not a round-off difference
     }
 }
 

@@ -21,12 +21,18 @@ public:
     long step() const { return step_; }
     double endTime() const { return endTime_; }
     double maxCourant() const { return maxCourant_; }
+    double maxInterfaceCourant() const { return maxInterfaceCourant_; }
     bool adjustable() const { return adjust_; }
     bool running() const { return time_ < endTime_ - 1e-12 * std::max(1.0, endTime_); }
 
-    /// Choose the next step from the Courant number the current deltaT gives
-    /// (adjustTimeStep), then shorten it to land on the next write or end time.
-    void chooseDeltaT(double courantAtCurrentDeltaT);
+    /// Choose the next step from the Courant numbers the current deltaT gives,
+    /// everywhere and in interface cells (adjustTimeStep), then shorten it to
+    /// land on the next write or end time.
+    /// `gravityTime` is the interface gravity time scale t_g of a two-phase run
+    /// (0: none), which caps the step at maxGravityNumber t_g.
+    void chooseDeltaT(double courantAtCurrentDeltaT, double interfaceCourantAtCurrentDeltaT = 0,
+                      double gravityTime = 0);
+    double maxGravityNumber() const { return maxGravityNumber_; }
     /// True when the last chooseDeltaT shortened a fixed step to land on a
     /// write or end time (time.writeControl adjustableRunTime), for the log.
     bool shortenedFixedStep() const { return shortened_; }
@@ -45,7 +51,7 @@ public:
 private:
     double nextWriteTime() const { return (writeIndex_ + 1) * writeInterval_; }
 
-    double time_ = 0, deltaT_, nominalDeltaT_, endTime_, writeInterval_, maxCourant_, maxDeltaT_;
+    double time_ = 0, deltaT_, nominalDeltaT_, endTime_, writeInterval_, maxCourant_, maxInterfaceCourant_, maxGravityNumber_, maxDeltaT_;
     bool adjust_, landOnWrites_ = true, shortened_ = false;
     long step_ = 0;
     int writeIndex_ = 0;

@@ -1,0 +1,450 @@
+#include "algorithm/TwoPhaseFlow.hpp"
+
+#include "algorithm/Case.hpp"
+#include "algorithm/SavedState.hpp"
+#include "fields/BoundaryBuilder.hpp"
+#include "fields/CalculatedPatchField.hpp"
+#include "fields/CellLocator.hpp"
+#include "fields/InitialValues.hpp"
+#include "fvm/FluxSums.hpp"
+#include "fvm/NonOrthogonalCorrection.hpp"
+#include "mesh/NormalDistance.hpp"
+#include "mesh/PolyMesh.hpp"
+#include "registry/Registrar.hpp"
+#include "time/TimeControl.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace numels::algorithm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// Cells of the interface for its Courant number, as interFoam's alphaCourantNo.
+bool inInterface(double alpha) { return alpha > 0.01 && alpha < 0.99; }
+
+[[noreturn]] void failAt(const mesh::PolyMesh& mesh, Index c, const std::string& what) {
+    const Vec3& x = mesh.geometry().C[c];
+    char where[160];
+    std::snprintf(where, sizeof(where), " in cell %ld at (%.6g, %.6g, %.6g)", static_cast<long>(c), x.x(), x.y(),
+                  x.z());
+    throw RunError(what + where);
+}
+
+}  // namespace
+
+ParamSpec TwoPhaseFlow::physicsParameters() {
+    ParamSpec s;
+    s.choice("model", {"twoPhase"}, "", "what is solved")
+        .required("gravity", ParamType::vector, "m/s2", "the acceleration of gravity, e.g. [0, -9.81, 0]")
+        .optional("referenceLevel", ParamType::number, 0.0, "m",
+                  "the still-water level, measured against gravity: p_rgh = p - rho g.(x - x_ref) (interFoam's hRef)");
+    Mixture::declare(s);
+    return s;
+}
+
+ParamSpec TwoPhaseFlow::schemesParameters() {
+    ParamSpec s;
+    s.choice("time", {"Euler", "CrankNicolson"}, "CrankNicolson", "time scheme of the momentum and alpha equations")
+        .optional("convection", ParamType::object, nlohmann::json{{"U", "Gamma"}, {"alpha", "CICSAM"}}, "",
+                  "face interpolation: {\"U\": \"Gamma\", \"alpha\": \"CICSAM\"}")
+        .optional("gradient", ParamType::any, "Gauss", "", "gradient scheme (family gradient)");
+    fvm::declareNonOrthogonalCorrection(s);
+    return s;
+}
+
+ParamSpec TwoPhaseFlow::solverParameters() {
+    ParamSpec s;
+    s.optional("U", ParamType::any, nlohmann::json{{"type", "bicgstab"}, {"tolerance", 1e-8}}, "",
+               "linear solver of the momentum components")
+        .optional("p_rgh", ParamType::any, nlohmann::json{{"type", "pcg"}, {"tolerance", 1e-8}}, "",
+                  "linear solver of the pressure equation (its matrix changes with alpha every step)")
+        .optional("alpha", ParamType::object, nlohmann::json::object(), "", "settings of the alpha equation")
+        .optional("nNonOrthogonalCorrectors", ParamType::integer, 0, "",
+                  "extra pressure solves for the explicit non-orthogonal correction")
+        .optional("pRefCell", ParamType::integer, 0, "", "cell whose pressure p is fixed in a closed domain")
+        .optional("pRefPoint", ParamType::vector, "m", "a point in the cell whose p is fixed (instead of pRefCell)")
+        .optional("pRefValue", ParamType::number, 0.0, "Pa", "the pressure p in pRefCell");
+    OuterCorrectors::declare(s, 2);
+    return s;
+}
+
+TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physicsSection)
+    : mesh_(context.mesh), time_(context.time),
+      mixture_(physicsSection.validated(physicsParameters(), "physics")), U_("U", context.mesh, Vec3::Zero()),
+      pRgh_("p_rgh", context.mesh, 0.0), p_("p", context.mesh, 0.0), alpha_("alpha", context.mesh, 0.0),
+      rho_("rho", context.mesh, 0.0), mu_("mu", context.mesh, 0.0) {
+    const Case& c = context.theCase;
+    const Dict physics = physicsSection.validated(physicsParameters(), "physics");
+    gravity_.g = physics.get<Vec3>("gravity");
+    gravity_.referenceLevel = physics.get<double>("referenceLevel");
+    if (!gravity_.g.allFinite() || gravity_.g.norm() == 0)
+        physics.fail("expected a non-zero gravity vector of 3 numbers", "gravity");
+    context.store.setGravity(gravity_);
+
+    const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
+    theta_ = schemes.get<std::string>("time") == "Euler" ? 1.0 : 0.5;
+    ParamSpec convectionSpec;
+    convectionSpec.optional("U", ParamType::any, "Gamma", "", "the scheme for U (family convection)")
+        .optional("alpha", ParamType::any, "CICSAM", "", "the scheme for alpha (vof or convection family)");
+    const Dict convection = schemes.sub("convection").validated(convectionSpec, "schemes.convection");
+    auto convectionU = registry::Registry<fvm::ConvectionScheme>::instance().create({mesh_}, convection.sub("U"));
+    auto schemeAlpha = makeAlphaScheme(mesh_, convection.sub("alpha"));
+    alphaScheme_ = registry::typeOf(convection.sub("alpha"), "vof scheme");
+    gradient_ = registry::Registry<fvm::GradientScheme>::instance().create({mesh_}, schemes.sub("gradient"));
+    laplacian_ = std::make_unique<fvm::Laplacian>(mesh_, fvm::readNonOrthogonalCorrection(schemes), *gradient_);
+    reconstruction_ = std::make_unique<fvm::FaceReconstruction>(mesh_);
+
+    const Dict solvers = c.section("solvers").validated(solverParameters(), "solvers");
+    auto solverU = registry::Registry<linear::LinearSolver>::instance().create({"U"}, solvers.sub("U"));
+    auto solverP = registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, solvers.sub("p_rgh"));
+    const Dict alphaSettings = solvers.sub("alpha").validated(AlphaEquation::parameters(), "solvers.alpha");
+    outer_ = OuterCorrectors::fromSolvers(solvers);
+    const int nNonOrth = solvers.get<int>("nNonOrthogonalCorrectors");
+    pRefCell_ = solvers.get<int>("pRefCell");
+    pRefValue_ = solvers.get<double>("pRefValue");
+    if (nNonOrth < 0) solvers.fail("expected 0 or more", "nNonOrthogonalCorrectors");
+    if (solvers.has("pRefPoint")) {
+        pRefCell_ = fields::findCell(mesh_, solvers.get<Vec3>("pRefPoint"));
+        if (pRefCell_ < 0) solvers.fail("the point is in no cell of the mesh", "pRefPoint");
+    }
+    if (pRefCell_ < 0 || pRefCell_ >= mesh_.nCells())
+        solvers.fail("expected a cell index below " + std::to_string(mesh_.nCells()), "pRefCell");
+
+    const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
+    for (auto* v : {&flux_, &fluxOld_, &alphaFace_, &massFlux_, &rhoFace_, &inverseRhoFace_, &muFace_, &bodyForce_,
+                    &pressureCoefficient_, &ghFace_})
+        v->assign(nF, 0.0);
+    for (auto* v : {&ghCell_, &work_}) v->assign(nC, 0.0);
+    for (auto* v : {&acceleration_, &transpose_, &Upass_}) v->assign(nC, Vec3::Zero());
+    for (Index f = 0; f < nF; ++f) ghFace_[f] = gravity_.gh(mesh_.geometry().Cf[f]);
+    for (Index i = 0; i < nC; ++i) ghCell_[i] = gravity_.gh(mesh_.geometry().C[i]);
+
+    context.store.addFaceScalar("phi", &flux_);
+    context.store.addFaceScalar("rhoPhi", &massFlux_);
+    context.store.addFaceScalar("ghSnGradRho", &bodyForce_);
+    for (auto* f : {&pRgh_, &p_, &alpha_, &rho_, &mu_}) context.store.addScalar(f->name(), f);
+    context.store.addVector("U", &U_);
+
+    ParamSpec initialSpec;
+    initialSpec.required("alpha", ParamType::object, "", "initial volume fraction of phase1: value, regions")
+        .optional("U", ParamType::object, nlohmann::json{{"value", {0, 0, 0}}}, "", "initial velocity")
+        .optional("p_rgh", ParamType::object, nlohmann::json{{"value", 0}}, "Pa",
+                  "initial p_rgh (the pressure equation finds it from the first step)");
+    const Dict initial = c.section("initial").validated(initialSpec, "initial");
+    fields::setInitialValues(alpha_, initial.sub("alpha"));
+    fields::setInitialValues(U_, initial.sub("U"));
+    fields::setInitialValues(pRgh_, initial.sub("p_rgh"));
+    for (Index i = 0; i < nC; ++i)
+        if (!(alpha_[i] >= 0.0 && alpha_[i] <= 1.0)) {
+            const Vec3& x = mesh_.geometry().C[i];
+            initial.sub("alpha").fail("the initial volume fraction must lie in [0, 1]; it is " +
+                                      std::to_string(alpha_[i]) + " in cell " + std::to_string(i) + " at (" +
+                                      std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                                      std::to_string(x.z()) + ")");
+        }
+
+    // Boundaries: alpha first, as rho on the boundary and the pressure
+    // conditions (p_rgh from a total or static p) follow from it.
+    const Dict boundary = c.section("boundary");
+    fields::checkBoundarySection(boundary, mesh_, {"U", "p_rgh", "alpha"});
+    for (auto* f : {&p_, &rho_, &mu_}) makeCalculatedBoundary(*f, context.store);
+    fields::buildBoundary(alpha_, boundary, context.store);
+    alpha_.updateBoundary(time_.time());
+    mixture_.update(alpha_, rho_, mu_);
+    fields::buildBoundary(U_, boundary, context.store);
+    fields::buildBoundary(pRgh_, boundary, context.store);
+
+    alphaEquation_ = std::make_unique<AlphaEquation>(alpha_, std::move(schemeAlpha), theta_, alphaSettings);
+    momentum_ = std::make_unique<MomentumPredictor>(U_, std::move(convectionU), *gradient_, *laplacian_,
+                                                    std::move(solverU), theta_, solvedDirections(mesh_), context.store);
+    momentum_->setInertia(rho_.values());
+    momentum_->setExplicitSource(transpose_);
+    pressure_ = std::make_unique<PressureCorrector>(pRgh_, *gradient_, *laplacian_, std::move(solverP), nNonOrth,
+                                                    pRefCell_, 0.0);
+    context.store.addSolveStats("U", momentum_->statsPointer());
+    context.store.addSolveStats("p_rgh", pressure_->statsPointer());
+
+    // The initial flux: the interpolated initial velocity; the face fraction: linear.
+    const auto& g = mesh_.geometry();
+    U_.updateBoundary(time_.time());
+    for (Index f = 0; f < mesh_.nInternalFaces(); ++f) {
+        const Index o = mesh_.owner()[f], n = mesh_.neighbour()[f];
+        flux_[f] = (g.w[f] * U_[o] + (1.0 - g.w[f]) * U_[n]).dot(g.Sf[f]);
+        alphaFace_[f] = g.w[f] * alpha_[o] + (1.0 - g.w[f]) * alpha_[n];
+    }
+    for (Index f = mesh_.nInternalFaces(); f < nF; ++f) {
+        flux_[f] = U_.boundaryFaceValue(f).dot(g.Sf[f]);
+        alphaFace_[f] = alpha_.boundaryFaceValue(f);
+    }
+    updateProperties();
+    pRgh_.updateBoundary(time_.time());
+    momentum_->syncComponents();
+    updateStaticPressure();
+
+    waterVolume0_ = 0;
+    for (Index i = 0; i < nC; ++i) waterVolume0_ += alpha_[i] * g.V[i];
+
+    // The stiff interface time scale: a fraction eps of water carried into an
+    // air cell of height h weighs eps rho1 g V and is held by the air's mass
+    // rho2 V, a spring of frequency sqrt((rho1 - rho2) g / (rho2 h)) that the
+    // explicit alpha-flow coupling follows stably up to dt / t_g = 2
+    // (measured on cases/stillWater: still at 2 dt/t_g... see its README).
+    {
+        std::vector<double> projected(nC, 0.0);
+        const Vec3 down = gravity_.g.normalized();
+        for (Index f = 0; f < nF; ++f) {
+            const double a = std::abs(g.Sf[f].dot(down));
+            projected[mesh_.owner()[f]] += a;
+            if (f < mesh_.nInternalFaces()) projected[mesh_.neighbour()[f]] += a;
+        }
+        double h = 1e300;
+        for (Index i = 0; i < nC; ++i) h = std::min(h, 2.0 * g.V[i] / projected[i]);
+        const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
+        const double light = std::min(rho1, rho2), contrast = std::abs(rho1 - rho2);
+        gravityTime_ = contrast > 0 ? std::sqrt(light * h / (contrast * gravity_.g.norm())) : 0.0;
+    }
+    waterVolume_ = waterVolume0_;
+
+    context.state.add("U", U_.values());
+    context.state.add("p_rgh", pRgh_.values());
+    context.state.add("alpha", alpha_.values());
+    context.state.add("phi", std::span<double>(flux_));
+    context.state.add("alphaFace", std::span<double>(alphaFace_));
+}
+
+void TwoPhaseFlow::updateProperties() {
+    mixture_.update(alpha_, rho_, mu_);
+    const auto& g = mesh_.geometry();
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const auto& a = laplacian_->split().implicitCoeffs();
+    const Index nInternal = mesh_.nInternalFaces();
+    for (Index f = 0; f < nInternal; ++f) {
+        const Index o = own[f], n = nei[f];
+        rhoFace_[f] = g.w[f] * rho_[o] + (1.0 - g.w[f]) * rho_[n];
+        muFace_[f] = g.w[f] * mu_[o] + (1.0 - g.w[f]) * mu_[n];
+        // The two-point normal gradient of rho: zero off the interface, so
+        // that a flat surface on the reference level carries no face force.
+        bodyForce_[f] = ghFace_[f] * a[f] * (rho_[n] - rho_[o]);
+    }
+    for (Index f = nInternal; f < mesh_.nFaces(); ++f) {
+        rhoFace_[f] = rho_.boundaryFaceValue(f);
+        muFace_[f] = mu_.boundaryFaceValue(f);
+        const bool empty = mesh_.patches()[mesh_.patchOfFace(f)].type == mesh::PatchType::empty;
+        bodyForce_[f] = empty ? 0.0
+                              : ghFace_[f] * g.magSf[f] * (rhoFace_[f] - rho_[own[f]]) /
+                                    mesh::flooredNormalDistance(g.Sf[f], g.magSf[f], g.d[f]);
+    }
+    for (Index f = 0; f < mesh_.nFaces(); ++f) inverseRhoFace_[f] = 1.0 / rhoFace_[f];
+}
+
+void TwoPhaseFlow::updateStaticPressure() {
+    for (Index c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * ghCell_[c];
+    for (Index patch = 0; patch < static_cast<Index>(mesh_.patches().size()); ++patch) {
+        auto faces = dynamic_cast<fields::CalculatedPatchField<double>&>(p_.boundary(patch)).faceValues();
+        const Index start = mesh_.patches()[patch].start;
+        for (Index i = 0; i < static_cast<Index>(faces.size()); ++i)
+            faces[i] = pRgh_.boundaryFaceValue(start + i) + rho_.boundaryFaceValue(start + i) * ghFace_[start + i];
+    }
+}
+
+void TwoPhaseFlow::updateMassFlux() {
+    const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
+    for (Index f = 0; f < mesh_.nFaces(); ++f) massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux_[f];
+}
+
+void TwoPhaseFlow::updateFaceFraction(std::span<const double> alphaFlux, std::span<const double> fluxOld) {
+    // alpha_f = F_alpha / F of the theta-weighted flux the transport used;
+    // where that flux vanishes, the linear interpolate.
+    const auto& g = mesh_.geometry();
+    const Index nInternal = mesh_.nInternalFaces();
+    for (Index f = 0; f < mesh_.nFaces(); ++f) {
+        const double th = alphaEquation_->theta();
+        const double F = th * flux_[f] + (1.0 - th) * fluxOld[f];
+        const double scale = 1e-12 * g.magSf[f] * std::cbrt(g.V[mesh_.owner()[f]]);
+        double a;
+        if (std::abs(F) > scale) a = alphaFlux[f] / F;
+        else if (f < nInternal)
+            a = g.w[f] * alpha_[mesh_.owner()[f]] + (1.0 - g.w[f]) * alpha_[mesh_.neighbour()[f]];
+        else a = alpha_.boundaryFaceValue(f);
+        alphaFace_[f] = std::clamp(a, 0.0, 1.0);
+    }
+}
+
+void TwoPhaseFlow::stateRestored(double t) {
+    alpha_.updateBoundary(t);
+    alpha_.correctBoundary();
+    updateProperties();
+    U_.updateBoundary(t);
+    pRgh_.updateBoundary(t);
+    U_.correctBoundary();
+    pRgh_.correctBoundary();
+    momentum_->syncComponents();
+    updateStaticPressure();
+}
+
+double TwoPhaseFlow::courant(double deltaT) { return fvm::maxCourant(mesh_, flux_, deltaT, work_); }
+
+double TwoPhaseFlow::interfaceCourant(double deltaT) {
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    std::fill(work_.begin(), work_.end(), 0.0);
+    for (Index f = 0; f < mesh_.nFaces(); ++f) {
+        work_[own[f]] += std::abs(flux_[f]);
+        if (f < mesh_.nInternalFaces()) work_[nei[f]] += std::abs(flux_[f]);
+    }
+    double co = 0;
+    for (Index c = 0; c < mesh_.nCells(); ++c)
+        if (inInterface(alpha_[c])) co = std::max(co, 0.5 * work_[c] * deltaT / mesh_.geometry().V[c]);
+    return co;
+}
+
+void TwoPhaseFlow::beginStep(double t, double deltaT) {
+    // Old-time halves with the flux, properties and boundary values of t^n.
+    std::copy(flux_.begin(), flux_.end(), fluxOld_.begin());
+    updateProperties();
+    updateMassFlux();
+    momentum_->beginStep(massFlux_, muFace_, deltaT);
+    alphaEquation_->beginStep(flux_, deltaT);
+    alpha_.updateBoundary(t + deltaT);
+    U_.updateBoundary(t + deltaT);
+    pRgh_.updateBoundary(t + deltaT);
+    momentum_->syncComponents();
+    for (Index f = 0; f < mesh_.nFaces(); ++f) pressureCoefficient_[f] = deltaT * inverseRhoFace_[f];
+    // A closed domain pins p (not p_rgh) in pRefCell, as interFoam does.
+    pressure_->setReferenceValue(pRefValue_ - rho_[pRefCell_] * ghCell_[pRefCell_]);
+}
+
+double TwoPhaseFlow::flowPass(int) {
+    const double dt = time_.deltaT();
+    std::copy(U_.values().begin(), U_.values().end(), Upass_.begin());
+    const auto t0 = Clock::now();
+    // Mesh placement of a moving grid goes here (before the flow).
+    updateMassFlux();
+    pressure_->faceAcceleration(inverseRhoFace_, bodyForce_, *reconstruction_, acceleration_);
+    momentum_->transposeViscousTerm(muFace_, transpose_);
+    momentum_->predict(massFlux_, muFace_, acceleration_, dt);
+    const auto t1 = Clock::now();
+    pressure_->correctBalanced(U_, acceleration_, pressureCoefficient_, inverseRhoFace_, bodyForce_,
+                               *reconstruction_, dt, flux_);
+    momentum_->zeroUnsolved(U_);
+    U_.correctBoundary();
+    momentum_->syncComponents();
+    momentumSeconds_ += seconds(t0, t1);
+    pressureSeconds_ += seconds(t1, Clock::now());
+    // The outer residual: the change of U over this pass, relative to max |U|.
+    double dU = 0, Umax = 0;
+    for (Index c = 0; c < mesh_.nCells(); ++c) {
+        dU = std::max(dU, (U_[c] - Upass_[c]).norm());
+        Umax = std::max(Umax, U_[c].norm());
+    }
+    return Umax > 0 ? dU / Umax : 0.0;
+}
+
+void TwoPhaseFlow::transport(double, double deltaT) {
+    const auto t0 = Clock::now();
+    alphaEquation_->solve(flux_, deltaT);
+    updateFaceFraction(alphaEquation_->alphaFlux(), fluxOld_);
+    updateProperties();
+    updateStaticPressure();
+    alphaSeconds_ += seconds(t0, Clock::now());
+}
+
+void TwoPhaseFlow::finishStep(double) {
+    const Index nC = mesh_.nCells();
+    waterVolume_ = 0;
+    minAlpha_ = 1e300;
+    maxAlpha_ = -1e300;
+    for (Index c = 0; c < nC; ++c) {
+        if (!std::isfinite(alpha_[c])) failAt(mesh_, c, "alpha is not finite");
+        if (!std::isfinite(pRgh_[c])) failAt(mesh_, c, "p_rgh is not finite");
+        if (!U_[c].allFinite()) failAt(mesh_, c, "U is not finite");
+        // Far outside [0, 1] the transport has lost the interface: stop
+        // rather than carry negative water.
+        if (alpha_[c] < -0.1 || alpha_[c] > 1.1)
+            failAt(mesh_, c,
+                   "alpha left [0, 1] (" + std::to_string(alpha_[c]) + "): lower time.maxInterfaceCourant");
+        waterVolume_ += alpha_[c] * mesh_.geometry().V[c];
+        minAlpha_ = std::min(minAlpha_, alpha_[c]);
+        maxAlpha_ = std::max(maxAlpha_, alpha_[c]);
+    }
+    fvm::netOutflow(mesh_, flux_, work_);
+    continuityError_ = 0;
+    for (Index c = 0; c < nC; ++c)
+        continuityError_ = std::max(continuityError_, std::abs(work_[c]) / mesh_.geometry().V[c]);
+}
+
+std::vector<io::CellArray> TwoPhaseFlow::fieldArrays(const std::vector<std::string>& names) {
+    std::vector<io::CellArray> arrays;
+    for (const auto& n : names) {
+        if (n == "U")
+            arrays.push_back({"U", 3, std::span<const double>(U_.values().data()->data(), 3 * mesh_.nCells())});
+        if (n == "p") arrays.push_back({"p", 1, p_.values()});
+        if (n == "p_rgh") arrays.push_back({"p_rgh", 1, pRgh_.values()});
+        if (n == "alpha") arrays.push_back({"alpha", 1, alpha_.values()});
+        if (n == "rho") arrays.push_back({"rho", 1, rho_.values()});
+    }
+    return arrays;
+}
+
+std::vector<std::string> TwoPhaseFlow::historyColumns() const {
+    return {"U iterations",     "U residual",  "p_rgh iterations", "p_rgh residual",   "alpha iterations",
+            "alpha residual",   "continuity [1/s]", "water volume [m3]", "water volume change", "alphaMin",
+            "alphaMax"};
+}
+
+std::vector<double> TwoPhaseFlow::historyRow() const {
+    const auto& u = momentum_->stats();
+    const auto& p = pressure_->stats();
+    const double change = waterVolume0_ > 0 ? (waterVolume_ - waterVolume0_) / waterVolume0_ : 0.0;
+    return {double(u.iterations),
+            u.finalResidual,
+            double(p.iterations),
+            p.finalResidual,
+            double(alphaEquation_->iterations()),
+            alphaEquation_->residual(),
+            continuityError_,
+            waterVolume_,
+            change,
+            minAlpha_,
+            maxAlpha_};
+}
+
+std::string TwoPhaseFlow::progress() const {
+    const auto& u = momentum_->stats();
+    const auto& p = pressure_->stats();
+    const double change = waterVolume0_ > 0 ? (waterVolume_ - waterVolume0_) / waterVolume0_ : 0.0;
+    char line[256];
+    std::snprintf(line, sizeof(line), "U %d it  p_rgh %d it (%.1e)  alpha %d it  alpha [%.1e, 1%+.1e]  volume %+.1e",
+                  u.iterations, p.iterations, p.finalResidual, alphaEquation_->iterations(), minAlpha_,
+                  maxAlpha_ - 1.0, change);
+    return line;
+}
+
+std::string TwoPhaseFlow::summary() const {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "twoPhase: %ld cells, %s (rho %g, nu %g) and %s (rho %g, nu %g), %s mixed, alpha by %s, theta %g, "
+                  "%d outer correctors",
+                  static_cast<long>(mesh_.nCells()), mixture_.phase1().name.c_str(), mixture_.phase1().rho,
+                  mixture_.phase1().nu, mixture_.phase2().name.c_str(), mixture_.phase2().rho, mixture_.phase2().nu,
+                  mixture_.mixesNu() ? "nu" : "mu", alphaScheme_.c_str(), theta_, outer_.maxPasses());
+    return line;
+}
+
+std::vector<StageTime> TwoPhaseFlow::stageTimes() const {
+    return {{"momentum", momentumSeconds_}, {"pressure", pressureSeconds_}, {"alpha", alphaSeconds_}};
+}
+
+namespace {
+const registry::Registrar<SolverMode, TwoPhaseFlow> registerTwoPhase{
+    "twoPhase", "water and air with a VoF interface (CICSAM), balanced-force p_rgh (interFoam's equations)",
+    TwoPhaseFlow::physicsParameters()};
+}
+
+}  // namespace numels::algorithm

@@ -1,0 +1,116 @@
+#pragma once
+// Solver mode "twoPhase": water and air as one fluid with a VoF interface
+// (REFERENCE.md, DESIGN.md §1; what interFoam solves), a composition of the
+// MomentumPredictor (per volume, mass flux, mu per face), the balanced-force
+// PressureCorrector (p_rgh, face gravity) and the AlphaEquation (CICSAM).
+//
+// One step t^n -> t^{n+1}, in TimeLoop's stages:
+//   beginStep  rho, mu from alpha^n; face values; the explicit halves with the
+//              flux and boundary values of t^n; boundaries to t + dt
+//   flowPass   (nOuterCorrectors times) mass flux m_f = rho_f^alpha F_f, with
+//              rho_f^alpha from the face fraction the last alpha step moved,
+//              so momentum is carried as the mass was; momentum predictor;
+//              projection for p_rgh = p - rho gh with gravity as a face force
+//   transport  alpha^{n+1} with the final flux (paper order), then rho, mu, p
+//   finishStep non-finite check, water volume, bounds of alpha
+// gh = g.(x - x_ref) is zero on the still-water level physics.referenceLevel:
+// a flat free surface there, on grid faces, is still water to round-off on
+// any mesh, skewed or not (the face gravity uses the two-point normal
+// gradient of rho, which vanishes on faces off the surface).
+//   "physics": {"model": "twoPhase", "gravity": [0, -9.81, 0], "referenceLevel": 0.3,
+//               "phase1": {"name": "water", "rho": 998.2, "nu": 1.004e-6},
+//               "phase2": {"name": "air", "rho": 1.205, "nu": 1.51e-5}},
+//   "schemes": {"convection": {"U": "Gamma", "alpha": "CICSAM"}},
+//   "solvers": {"U": {"type": "bicgstab"}, "p_rgh": {"type": "pcg"}, "alpha": {...}}
+#include "Export.hpp"
+#include "algorithm/AlphaEquation.hpp"
+#include "algorithm/Mixture.hpp"
+#include "algorithm/MomentumPredictor.hpp"
+#include "algorithm/PressureCorrector.hpp"
+#include "algorithm/SolverMode.hpp"
+#include "fields/FieldStore.hpp"
+#include "fvm/FaceReconstruction.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace numels::algorithm {
+
+class NUMELS_API TwoPhaseFlow : public SolverMode {
+public:
+    TwoPhaseFlow(const SolverModeContext& context, const Dict& physics);
+
+    std::vector<std::string> writableFields() const override { return {"U", "p", "p_rgh", "alpha", "rho"}; }
+    std::vector<io::CellArray> fieldArrays(const std::vector<std::string>& names) override;
+    double courant(double deltaT) override;
+    double interfaceCourant(double deltaT) override;
+    double gravityTime() const override { return gravityTime_; }
+    OuterCorrectors outerCorrectors() const override { return outer_; }
+    void beginStep(double t, double deltaT) override;
+    double flowPass(int pass) override;
+    void transport(double t, double deltaT) override;
+    void finishStep(double deltaT) override;
+    void stateRestored(double t) override;
+    std::string historyName() const override { return "solver"; }
+    std::vector<std::string> historyColumns() const override;
+    std::vector<double> historyRow() const override;
+    std::string progress() const override;
+    std::string summary() const override;
+    std::vector<StageTime> stageTimes() const override;
+
+    const fields::CellField<Vec3>& U() const { return U_; }
+    const fields::CellField<double>& p() const { return p_; }
+    const fields::CellField<double>& alpha() const { return alpha_; }
+    /// sum(alpha V) after the last step, and at the start [m3].
+    double waterVolume() const { return waterVolume_; }
+    double initialWaterVolume() const { return waterVolume0_; }
+    double minAlpha() const { return minAlpha_; }
+    double maxAlpha() const { return maxAlpha_; }
+
+    static ParamSpec physicsParameters();
+    static ParamSpec schemesParameters();
+    static ParamSpec solverParameters();
+
+private:
+    /// rho, mu, their face values and the face gravity G_f from alpha.
+    void updateProperties();
+    /// p = p_rgh + rho gh in cells and on boundary faces.
+    void updateStaticPressure();
+    /// The mass flux m_f = rho_f^alpha F_f of the current flux.
+    void updateMassFlux();
+    /// alpha's face fraction of the last transport, from its face flux.
+    void updateFaceFraction(std::span<const double> alphaFlux, std::span<const double> fluxOld);
+
+    const mesh::PolyMesh& mesh_;
+    const time::TimeControl& time_;
+    Mixture mixture_;
+    fields::Gravity gravity_;
+    double theta_;
+    Index pRefCell_;
+    double pRefValue_;
+    OuterCorrectors outer_;
+
+    fields::CellField<Vec3> U_;
+    fields::CellField<double> pRgh_, p_, alpha_, rho_, mu_;
+    std::vector<double> flux_;        ///< volume flux F [m3/s]
+    std::vector<double> fluxOld_;     ///< F at t^n, for alpha's face fraction
+    std::vector<double> alphaFace_;   ///< alpha's face fraction of the last transport
+    std::vector<double> massFlux_;    ///< m_f [kg/s]
+    std::vector<double> rhoFace_, inverseRhoFace_, muFace_, bodyForce_, pressureCoefficient_;
+    std::vector<double> ghFace_, ghCell_, work_;
+    std::vector<Vec3> acceleration_, transpose_, Upass_;
+
+    std::unique_ptr<fvm::GradientScheme> gradient_;
+    std::unique_ptr<fvm::Laplacian> laplacian_;
+    std::unique_ptr<fvm::FaceReconstruction> reconstruction_;
+    std::unique_ptr<MomentumPredictor> momentum_;
+    std::unique_ptr<PressureCorrector> pressure_;
+    std::unique_ptr<AlphaEquation> alphaEquation_;
+    std::string alphaScheme_;
+
+    double gravityTime_ = 0;  ///< sqrt(rho2 h / ((rho1 - rho2) g)), h the smallest cell height along g
+    double waterVolume0_ = 0, waterVolume_ = 0, minAlpha_ = 0, maxAlpha_ = 1, continuityError_ = 0;
+    double momentumSeconds_ = 0, pressureSeconds_ = 0, alphaSeconds_ = 0;
+};
+
+}  // namespace numels::algorithm
