@@ -53,7 +53,9 @@ ParamSpec TwoPhaseFlow::schemesParameters() {
         .optional("convection", ParamType::object, nlohmann::json{{"U", "Gamma"}, {"alpha", "CICSAM"}}, "",
                   "face interpolation: {\"U\": \"Gamma\", \"alpha\": \"CICSAM\"}")
         .optional("gradient", ParamType::any, "Gauss", "", "gradient scheme (family gradient)");
-    fvm::declareNonOrthogonalCorrection(s);
+    // Not corrected by default: with the explicit correction, an interface on
+    // a skewed mesh at a density ratio of 830 grows unstable (StillWaterTest).
+    fvm::declareNonOrthogonalCorrection(s, "none");
     return s;
 }
 
@@ -120,7 +122,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
                     &pressureCoefficient_, &ghFace_})
         v->assign(nF, 0.0);
     for (auto* v : {&ghCell_, &work_}) v->assign(nC, 0.0);
-    for (auto* v : {&acceleration_, &transpose_, &Upass_}) v->assign(nC, Vec3::Zero());
+    for (auto* v : {&acceleration_, &transpose_, &Upass_, &gradRho_}) v->assign(nC, Vec3::Zero());
     for (Index f = 0; f < nF; ++f) ghFace_[f] = gravity_.gh(mesh_.geometry().Cf[f]);
     for (Index i = 0; i < nC; ++i) ghCell_[i] = gravity_.gh(mesh_.geometry().C[i]);
 
@@ -222,15 +224,22 @@ void TwoPhaseFlow::updateProperties() {
     const auto& g = mesh_.geometry();
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
-    const auto& a = laplacian_->split().implicitCoeffs();
+    const auto& split = laplacian_->split();
+    const auto& a = split.implicitCoeffs();
+    const auto& k = split.correctionVectors();
     const Index nInternal = mesh_.nInternalFaces();
+    if (split.corrects()) gradient_->gradientOf(rho_, gradRho_);
     for (Index f = 0; f < nInternal; ++f) {
         const Index o = own[f], n = nei[f];
         rhoFace_[f] = g.w[f] * rho_[o] + (1.0 - g.w[f]) * rho_[n];
         muFace_[f] = g.w[f] * mu_[o] + (1.0 - g.w[f]) * mu_[n];
-        // The two-point normal gradient of rho: zero off the interface, so
-        // that a flat surface on the reference level carries no face force.
-        bodyForce_[f] = ghFace_[f] * a[f] * (rho_[n] - rho_[o]);
+        // gh_f snGrad(rho) |S| with the same non-orthogonal split as the
+        // p_rgh Laplacian: the correction of p_rgh's face gradient is then
+        // balanced by that of gravity (without it, an interface displaced on
+        // a skewed mesh drives the air at (rho1/rho2) times the imbalance).
+        double snGrad = a[f] * (rho_[n] - rho_[o]);
+        if (split.corrects()) snGrad += k[f].dot(g.w[f] * gradRho_[o] + (1.0 - g.w[f]) * gradRho_[n]);
+        bodyForce_[f] = ghFace_[f] * snGrad;
     }
     for (Index f = nInternal; f < mesh_.nFaces(); ++f) {
         rhoFace_[f] = rho_.boundaryFaceValue(f);

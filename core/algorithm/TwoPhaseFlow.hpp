@@ -15,8 +15,9 @@
 //   finishStep non-finite check, water volume, bounds of alpha
 // gh = g.(x - x_ref) is zero on the still-water level physics.referenceLevel:
 // a flat free surface there, on grid faces, is still water to round-off on
-// any mesh, skewed or not (the face gravity uses the two-point normal
-// gradient of rho, which vanishes on faces off the surface).
+// an orthogonal mesh; on a non-orthogonal one the face gravity takes the
+// same correction as the p_rgh gradient, as interFoam's, which keeps it
+// stable and close to rest (StillWaterTest gives the figures).
 //   "physics": {"model": "twoPhase", "gravity": [0, -9.81, 0], "referenceLevel": 0.3,
 //               "phase1": {"name": "water", "rho": 998.2, "nu": 1.004e-6},
 //               "phase2": {"name": "air", "rho": 1.205, "nu": 1.51e-5}},
@@ -98,7 +99,7 @@ private:
     std::vector<double> massFlux_;    ///< m_f [kg/s]
     std::vector<double> rhoFace_, inverseRhoFace_, muFace_, bodyForce_, pressureCoefficient_;
     std::vector<double> ghFace_, ghCell_, work_;
-    std::vector<Vec3> acceleration_, transpose_, Upass_;
+    std::vector<Vec3> acceleration_, transpose_, Upass_, gradRho_;
 
     std::unique_ptr<fvm::GradientScheme> gradient_;
     std::unique_ptr<fvm::Laplacian> laplacian_;

@@ -43,8 +43,8 @@ NonOrthogonalCorrection readNonOrthogonalCorrection(const Dict& schemes) {
     return parseNonOrthogonalCorrection(name, schemes.has(key) ? schemes.sub(key) : schemes);
 }
 
-void declareNonOrthogonalCorrection(ParamSpec& schemesSpec) {
-    schemesSpec.choice(key, nonOrthogonalCorrectionNames(), "overRelaxed",
+void declareNonOrthogonalCorrection(ParamSpec& schemesSpec, const std::string& defaultMethod) {
+    schemesSpec.choice(key, nonOrthogonalCorrectionNames(), defaultMethod,
                        "diffusion on non-orthogonal faces: split S_f = Delta + k, k explicit");
 }
 

@@ -52,7 +52,7 @@ NUMELS_API NonOrthogonalCorrection parseNonOrthogonalCorrection(const std::strin
 /// schemes.nonOrthogonalCorrection, "overRelaxed" when absent (the default is noted for the log).
 NUMELS_API NonOrthogonalCorrection readNonOrthogonalCorrection(const Dict& schemes);
 /// Adds the nonOrthogonalCorrection choice to the ParamSpec of the schemes section.
-NUMELS_API void declareNonOrthogonalCorrection(ParamSpec& schemesSpec);
+NUMELS_API void declareNonOrthogonalCorrection(ParamSpec& schemesSpec, const std::string& defaultMethod = "overRelaxed");
 
 /// The split of every face, computed once per mesh (body-frame geometry).
 class NUMELS_API NonOrthogonalSplit {

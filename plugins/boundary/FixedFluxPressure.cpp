@@ -1,6 +1,5 @@
 #include "FixedFluxPressure.hpp"
 
-#include "InputError.hpp"
 #include "fields/FieldStore.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "registry/Registrar.hpp"
@@ -8,16 +7,16 @@
 namespace numels::boundary {
 
 namespace {
-const fields::FieldStore& requirePrgh(const fields::PatchContext& context) {
+const fields::FieldStore& requirePrgh(const fields::PatchContext& context, const Dict& dict) {
     if (context.fieldName != "p_rgh")
-        throw InputError("fixedFluxPressure balances gravity on p_rgh; it cannot serve \"" + context.fieldName +
+        dict.fail("fixedFluxPressure balances gravity on p_rgh; it cannot serve \"" + context.fieldName +
                          "\" (use zeroGradient)");
     return context.fields;
 }
 }  // namespace
 
-FixedFluxPressure::FixedFluxPressure(const fields::PatchContext& context, const Dict&)
-    : fields::PatchField<double>(context), bodyForce_(requirePrgh(context).faceScalar("ghSnGradRho")) {}
+FixedFluxPressure::FixedFluxPressure(const fields::PatchContext& context, const Dict& dict)
+    : fields::PatchField<double>(context), bodyForce_(requirePrgh(context, dict).faceScalar("ghSnGradRho")) {}
 
 double FixedFluxPressure::gradient(Index i) const {
     const Index f = patch().start + i;

@@ -1,6 +1,5 @@
 #include "PrghPressure.hpp"
 
-#include "InputError.hpp"
 #include "fields/CellField.hpp"
 #include "fields/FieldStore.hpp"
 #include "mesh/PolyMesh.hpp"
@@ -9,10 +8,10 @@
 namespace numels::boundary {
 
 namespace {
-const fields::FieldStore& requirePrgh(const fields::PatchContext& context, const char* type) {
+const fields::FieldStore& requirePrgh(const fields::PatchContext& context, const Dict& dict, const char* type) {
     if (context.fieldName != "p_rgh")
-        throw InputError(std::string(type) + " sets p_rgh from a pressure; it cannot serve \"" + context.fieldName +
-                         "\" (use it for p_rgh of a twoPhase run)");
+        dict.fail(std::string(type) + " sets p_rgh from a pressure; it cannot serve \"" + context.fieldName +
+                  "\" (use it for p_rgh of a twoPhase run)");
     return context.fields;
 }
 }  // namespace
@@ -20,7 +19,7 @@ const fields::FieldStore& requirePrgh(const fields::PatchContext& context, const
 PrghPressure::PrghPressure(const fields::PatchContext& context, const Dict& dict, Kind kind)
     : fields::PatchField<double>(context), kind_(kind),
       pressure_(dict.get<double>(kind == Kind::totalPressure ? "p0" : "p")),
-      gravity_(requirePrgh(context, kind == Kind::totalPressure ? "prghTotalPressure" : "prghPressure")
+      gravity_(requirePrgh(context, dict, kind == Kind::totalPressure ? "prghTotalPressure" : "prghPressure")
                    .gravity(kind == Kind::totalPressure ? "prghTotalPressure" : "prghPressure")),
       rho_(context.fields.scalar("rho")) {
     if (kind_ == Kind::totalPressure) {

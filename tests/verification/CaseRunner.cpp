@@ -33,35 +33,25 @@ registry::PluginLoader& plugins() {
     return loader;
 }
 
-AlphaRun::AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides,
-                 std::filesystem::path dir, bool restart) {
+template <class Mode>
+ModeRun<Mode>::ModeRun(const std::string& caseName, const std::vector<std::string>& overrides,
+                       std::filesystem::path dir, bool restart) {
     theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
     mesh = theCase->buildMesh();
     log.setQuiet(true);
     outputDir = dir.empty() ? runFolder(caseName) / "output" : dir;
     loop = std::make_unique<algorithm::TimeLoop>(*theCase, *mesh, outputDir, log, restart);
-    solver = &dynamic_cast<algorithm::AlphaTransport&>(loop->mode());
+    solver = &dynamic_cast<Mode&>(loop->mode());
 }
 
-void AlphaRun::run() {
+template <class Mode> void ModeRun<Mode>::run() {
     while (loop->step()) {
     }
 }
 
-FlowRun::FlowRun(const std::string& caseName, const std::vector<std::string>& overrides,
-                 std::filesystem::path dir, bool restart) {
-    theCase = std::make_unique<algorithm::Case>(casesDir() / caseName, overrides, plugins());
-    mesh = theCase->buildMesh();
-    log.setQuiet(true);
-    outputDir = dir.empty() ? runFolder(caseName) / "output" : dir;
-    loop = std::make_unique<algorithm::TimeLoop>(*theCase, *mesh, outputDir, log, restart);
-    solver = &dynamic_cast<algorithm::IncompressibleFlow&>(loop->mode());
-}
-
-void FlowRun::run() {
-    while (loop->step()) {
-    }
-}
+template struct ModeRun<algorithm::AlphaTransport>;
+template struct ModeRun<algorithm::IncompressibleFlow>;
+template struct ModeRun<algorithm::TwoPhaseFlow>;
 
 double stageSeconds(const algorithm::TimeLoop& loop, const std::string& stage) {
     for (const auto& s : loop.stageTimes())

@@ -6,6 +6,7 @@
 #include "algorithm/IncompressibleFlow.hpp"
 #include "algorithm/Case.hpp"
 #include "algorithm/TimeLoop.hpp"
+#include "algorithm/TwoPhaseFlow.hpp"
 #include "io/Log.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "registry/PluginLoader.hpp"
@@ -27,26 +28,11 @@ std::filesystem::path casesDir();
 /// Loads the built-in plugins once per process.
 registry::PluginLoader& plugins();
 
-/// A case set up and ready to step: case, mesh and solver.
-struct AlphaRun {
+/// A case set up and ready to step: case, mesh and the loop's mode of type Mode.
+template <class Mode> struct ModeRun {
     /// Output in `outputDir` (default: a folder of the running test's own, TestFolder.hpp);
     /// `restart` continues from the checkpoint beside it.
-    AlphaRun(const std::string& caseName, const std::vector<std::string>& overrides,
-             std::filesystem::path outputDir = {}, bool restart = false);
-    /// Step to endTime without writing fields.
-    void run();
-
-    std::unique_ptr<algorithm::Case> theCase;
-    std::unique_ptr<mesh::PolyMesh> mesh;
-    std::filesystem::path outputDir;  ///< this run's own folder (TestFolder.hpp)
-    io::Log log;
-    std::unique_ptr<algorithm::TimeLoop> loop;
-    algorithm::AlphaTransport* solver = nullptr;  ///< the loop's mode
-};
-
-/// An incompressible-flow case set up and ready to step.
-struct FlowRun {
-    FlowRun(const std::string& caseName, const std::vector<std::string>& overrides,
+    ModeRun(const std::string& caseName, const std::vector<std::string>& overrides,
             std::filesystem::path outputDir = {}, bool restart = false);
     /// Step to endTime (or to a steady state) without writing fields.
     void run();
@@ -56,8 +42,12 @@ struct FlowRun {
     std::filesystem::path outputDir;  ///< this run's own folder (TestFolder.hpp)
     io::Log log;
     std::unique_ptr<algorithm::TimeLoop> loop;
-    algorithm::IncompressibleFlow* solver = nullptr;  ///< the loop's mode
+    Mode* solver = nullptr;  ///< the loop's mode
 };
+
+using AlphaRun = ModeRun<algorithm::AlphaTransport>;
+using FlowRun = ModeRun<algorithm::IncompressibleFlow>;
+using TwoPhaseRun = ModeRun<algorithm::TwoPhaseFlow>;
 
 /// The wall time of one stage of a run ("momentum", "output", "total", ...); 0 if absent.
 double stageSeconds(const algorithm::TimeLoop& loop, const std::string& stage);
