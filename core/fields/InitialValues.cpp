@@ -1,10 +1,12 @@
 #include "fields/InitialValues.hpp"
 
+#include "fields/CellTetrahedra.hpp"
 #include "fields/Region.hpp"
 #include "fields/VelocityField.hpp"
 #include "mesh/PolyMesh.hpp"
 
 #include <memory>
+#include <optional>
 
 namespace numels::fields {
 
@@ -17,8 +19,10 @@ template <class T> ParamSpec entrySpec() {
         s.optional("velocity", ParamType::object, "", "an analytic field (family velocityField) at t = 0, before the regions");
     s
         .optional("regions", ParamType::objectList, "", "regions applied in order, each with a \"value\"")
-        .optional("samples", ParamType::integer, 1, "",
-                  "sample points per direction in each tetrahedron of a cell (1: the cell centre decides)");
+        .optional("samples", ParamType::integer, "",
+                  "sample points per direction in each tetrahedron of a cell, for regions without an exact cut "
+                  "fraction (default " + std::to_string(defaultRegionSamples) + ") and for \"velocity\" "
+                  "(default 1); 1: the cell centre decides");
     return s;
 }
 
@@ -44,45 +48,52 @@ void setFromVelocityField(CellField<Vec3>& field, const Dict& dict, int samples)
     }
 }
 
-struct RegionValue {
-    std::unique_ptr<Region> region;
-    nlohmann::json value;
+int samplesOf(const Dict& entry, int otherwise) {
+    if (!entry.has("samples")) return otherwise;
+    const int samples = entry.get<int>("samples");
+    if (samples < 1) entry.fail("expected a positive number of samples, found " + std::to_string(samples), "samples");
+    return samples;
+}
+
+// The sampled fraction of a cell inside a region: its centre for one sample,
+// else the weighted share of its sample points.
+class SampledFraction {
+public:
+    SampledFraction(const mesh::PolyMesh& mesh, int samples) : mesh_(mesh), samples_(samples) {}
+    void startCell(Index cell) {
+        cell_ = cell;
+        sampled_ = false;
+    }
+    double of(const Region& region, std::span<const Tetrahedron> tets) {
+        if (samples_ == 1) return region.contains(mesh_.geometry().C[cell_]) ? 1.0 : 0.0;
+        if (!sampled_) {  // once per cell, shared by its regions
+            tetrahedronSamplePoints(tets, samples_, points_, weights_);
+            sampled_ = true;
+        }
+        double inside = 0, total = 0;
+        for (std::size_t s = 0; s < points_.size(); ++s) {
+            if (region.contains(points_[s])) inside += weights_[s];
+            total += weights_[s];
+        }
+        return inside / total;
+    }
+
+private:
+    const mesh::PolyMesh& mesh_;
+    int samples_;
+    Index cell_ = 0;
+    bool sampled_ = false;
+    std::vector<Vec3> points_;
+    std::vector<double> weights_;
 };
 
 }  // namespace
 
 void cellSamplePoints(const mesh::PolyMesh& mesh, Index cell, int n, std::vector<Vec3>& points,
                       std::vector<double>& weights) {
-    points.clear();
-    weights.clear();
-    const auto& g = mesh.geometry();
-    const Vec3& apex = g.C[cell];
-    // Each face fans into triangles about its centre; each triangle and the cell
-    // centre make a tetrahedron, sampled by the collapsed-cube (Duffy) map.
-    for (Index f : mesh.cellFaces()[cell]) {
-        const auto face = mesh.facePoints(f, cell);
-        const Vec3 centre = mesh.faceCentre(f, cell);
-        const std::size_t m = face.size();
-        for (std::size_t k = 0; k < m; ++k) {
-            const Vec3& a = apex;
-            const Vec3& b = centre;
-            const Vec3& c = mesh.points()[face[k]];
-            const Vec3& d = mesh.points()[face[(k + 1) % m]];
-            const double vol = std::abs((b - a).dot((c - a).cross(d - a))) / 6.0;
-            double sum = 0;
-            const std::size_t first = weights.size();
-            for (int i = 0; i < n; ++i)
-                for (int j = 0; j < n; ++j)
-                    for (int l = 0; l < n; ++l) {
-                        const double u = (i + 0.5) / n, v = (j + 0.5) / n, w = (l + 0.5) / n;
-                        points.push_back(a + u * (b - a) + u * v * (c - b) + u * v * w * (d - c));
-                        const double wt = u * u * v;
-                        weights.push_back(wt);
-                        sum += wt;
-                    }
-            for (std::size_t s = first; s < weights.size(); ++s) weights[s] *= vol / sum;
-        }
-    }
+    std::vector<Tetrahedron> tets;
+    cellTetrahedra(mesh, cell, tets);
+    tetrahedronSamplePoints(tets, n, points, weights);
 }
 
 template <class T> void setInitialValues(CellField<T>& field, const Dict& entry0) {
@@ -93,7 +104,7 @@ template <class T> void setInitialValues(CellField<T>& field, const Dict& entry0
         std::fill(field.values().begin(), field.values().end(), v);
     }
     if constexpr (std::is_same_v<T, Vec3>)
-        if (entry.has("velocity")) setFromVelocityField(field, entry.sub("velocity"), entry.get<int>("samples"));
+        if (entry.has("velocity")) setFromVelocityField(field, entry.sub("velocity"), samplesOf(entry, 1));
     if (!entry.has("regions")) return;
 
     std::vector<std::unique_ptr<Region>> regions;
@@ -105,31 +116,18 @@ template <class T> void setInitialValues(CellField<T>& field, const Dict& entry0
         rest.erase("value");
         regions.push_back(registry::Registry<Region>::instance().create({}, Dict::fromJson(rest, r.file(), r.path())));
     }
-    const int samples = entry.get<int>("samples");
-    if (samples < 1) entry.fail("expected a positive number of samples, found " + std::to_string(samples), "samples");
-
-    auto valueAt = [&](const Vec3& x, const T& background) {
-        T v = background;
-        for (std::size_t i = 0; i < regions.size(); ++i)
-            if (regions[i]->contains(x)) v = values[i];
-        return v;
-    };
-    std::vector<Vec3> points;
-    std::vector<double> weights;
+    SampledFraction sampled(mesh, samplesOf(entry, defaultRegionSamples));
+    std::vector<Tetrahedron> tets;
     for (Index c = 0; c < mesh.nCells(); ++c) {
-        const T background = field[c];
-        if (samples == 1) {
-            field[c] = valueAt(mesh.geometry().C[c], background);
-            continue;
+        cellTetrahedra(mesh, c, tets);
+        sampled.startCell(c);
+        // Each region blends its value in by its share of the cell, over what
+        // the earlier regions left.
+        for (std::size_t i = 0; i < regions.size(); ++i) {
+            const std::optional<double> exact = regions[i]->volumeFraction(tets);
+            const double f = exact ? *exact : sampled.of(*regions[i], tets);
+            if (f > 0) field[c] = f * values[i] + (1 - f) * field[c];
         }
-        cellSamplePoints(mesh, c, samples, points, weights);
-        T sum = zeroValue<T>();
-        double wsum = 0;
-        for (std::size_t s = 0; s < points.size(); ++s) {
-            sum += weights[s] * valueAt(points[s], background);
-            wsum += weights[s];
-        }
-        field[c] = sum / wsum;
     }
 }
 

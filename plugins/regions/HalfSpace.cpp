@@ -8,6 +8,7 @@ HalfSpace::HalfSpace(const fields::RegionContext&, const Dict& dict)
     : point_(dict.get<Vec3>("point")), normal_(dict.get<Vec3>("normal")) {
     if (normal_.norm() == 0) dict.fail("expected a non-zero normal", "normal");
     normal_.normalize();
+    plane_ = {normal_, normal_.dot(point_)};
 }
 
 ParamSpec HalfSpace::parameters() {

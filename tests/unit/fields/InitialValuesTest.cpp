@@ -31,12 +31,13 @@ TEST(InitialValues, SampledCircleGivesItsAreaToSamplingAccuracy) {
     }
 }
 
-TEST(InitialValues, CellCentreSamplingGivesAStaircase) {
+TEST(InitialValues, HalfSpaceCutsCellsByItsPlaneNotByTheirCentres) {
+    // y <= 0.53 on 8 x 8 cells: cell centres would give 0.5 or 0.625 of the square.
     const auto mesh = test::unitSquare(8);
     fields::CellField<double> alpha("alpha", *mesh, 0.0);
     fields::setInitialValues(alpha, Dict::parse(R"({"regions": [
-        {"type": "halfSpace", "point": [0, 0.5, 0], "normal": [0, 1, 0], "value": 1}]})", "case.json"));
-    EXPECT_NEAR(integral(alpha), 0.05, 1e-14);  // the lower half of a 1 x 1 x 0.1 box
+        {"type": "halfSpace", "point": [0, 0.53, 0], "normal": [0, 1, 0], "value": 1}]})", "case.json"));
+    EXPECT_NEAR(integral(alpha), 0.053, 1e-14);  // of a 1 x 1 x 0.1 box
 }
 
 TEST(InitialValues, LaterRegionsOverrideEarlierOnes) {
