@@ -1,3 +1,3 @@
 numels_add_plugin(NAME functions FAMILY function INSTALL_DIRECTORY ${NUMELS_PLUGIN_INSTALL_DIR}
   SOURCES FieldSampler.cpp Probes.cpp LineSample.cpp Residuals.cpp SurfaceFieldValue.cpp
-          ScalarFieldKey.cpp PhaseVolume.cpp InterfaceFront.cpp)
+          ScalarFieldKey.cpp PhaseVolume.cpp InterfaceFront.cpp LineCrossing.cpp InterfaceHeight.cpp)

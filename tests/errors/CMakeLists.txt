@@ -83,6 +83,11 @@ numels_error_test(functionNameTakenByTheRun "the name \"alpha\" is taken by the 
                   check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"alpha\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]")
 numels_error_test(functionNameEscapesOutput "the name \"../../escaped\" names files under output/, so it must be a plain file name"
                   check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"../../escaped\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]")
+numels_error_test(gaugesWithoutGravityNeedADirection
+                  "output.functions\\[0\\].direction: this run has no gravity, so the gauges need \"direction\""
+                  check ${base} "--set=output.functions=[{\"type\":\"interfaceHeight\",\"name\":\"gauges\",\"points\":[[0.5,0.5,0.05]]}]")
+numels_error_test(sinusoidalSurfaceNeedsUp "missing required key \"up\" .* for sinusoidalSurface"
+                  check ${base} "--set=initial.alpha={\"value\":0,\"regions\":[{\"type\":\"sinusoidalSurface\",\"level\":0.5,\"amplitude\":0.1,\"wavelength\":2,\"value\":1}]}")
 numels_error_test(bodiesNotReadYet "bodies: no solver mode reads \"bodies\" yet"
                   check ${base} "--set=bodies=[{\"name\":\"hull\"}]")
 

@@ -1,6 +1,7 @@
 // The function objects of a volume-fraction run: phaseVolume,
 // interfaceFront and interfaceHeight, on fields set by exact regions.
 #include "FieldTestSupport.hpp"
+#include "MeshTestSupport.hpp"
 
 #include "InputError.hpp"
 #include "algorithm/FunctionObject.hpp"
@@ -172,6 +173,58 @@ TEST_F(VofFunctions, InterfaceFrontInABandSeesOnlyTheFloor) {
 
 TEST_F(VofFunctions, InterfaceFrontWithoutWaterIsNotANumber) {
     EXPECT_TRUE(std::isnan(once(R"({"type": "interfaceFront", "name": "dry"})")));
+}
+
+TEST_F(VofFunctions, InterfaceHeightIsTheDepthOfALayerOnAnyGauge) {
+    store.setGravity({Vec3(0, -9.81, 0), 0});
+    setAlpha("[" + halfSpace(0, 0.437, 0, 1) + "]");
+    // At a cell centre's x, on a face between two columns, and between them.
+    make(R"({"type": "interfaceHeight", "name": "gauges", "points": [[0.25, 0.5, 0.05], [0.5, 0.9, 0.05],
+        [0.73, 0.1, 0.05]]})")->execute(0.0, true);
+    std::string header;
+    const auto r = rows("gauges", &header);
+    EXPECT_EQ(header, "t [s],h@0 [m],h@1 [m],h@2 [m]");
+    for (int k = 1; k <= 3; ++k) EXPECT_NEAR(r[0][k], 0.437, 1e-12);
+}
+
+TEST_F(VofFunctions, InterfaceHeightOfASlopeIsItsHeightAtTheColumnCentre) {
+    // y = 0.4 + 0.2 (x - 0.5): the cells the line at x = 0.73 crosses hold the
+    // surface's mean over 0.7 <= x <= 0.8, its height at x = 0.75.
+    store.setGravity({Vec3(0, -9.81, 0), 0});
+    setAlpha("[" + halfSpace(0.5, 0.4, -0.2, 1) + "]");
+    EXPECT_NEAR(once(R"({"type": "interfaceHeight", "name": "g", "points": [[0.73, 0.5, 0.05]]})"), 0.45, 1e-12);
+}
+
+TEST_F(VofFunctions, InterfaceHeightFollowsItsDirectionKey) {
+    setAlpha("[" + halfSpace(0.3, 0, 1, 0) + "]");
+    EXPECT_NEAR(once(R"({"type": "interfaceHeight", "name": "g", "points": [[0.5, 0.5, 0.05]], "direction": [1, 0, 0]})"),
+                0.3, 1e-12);
+}
+
+TEST_F(VofFunctions, InterfaceHeightOnAWarpedMeshIsWithinAFractionOfACell) {
+    // Interior points moved at random by up to 0.3 of the spacing (0.2 along
+    // z): the lines' lengths through the cells are exact (a full column reads
+    // the top), but a cut cell's alpha is its volume's share, not the line's.
+    const Vec3 box(1, 1, 1);
+    useMesh(test::warpedMesh(*test::boxMesh(box, 6, 7, 5), box, Vec3(1.0 / 6, 1.0 / 7, 1.0 / 5), 0.3, 5),
+            R"({"sides": {"alpha": "zeroGradient"}})");
+    store.setGravity({Vec3(0, 0, -9.81), 0});
+    const std::string gauges = R"("points": [[0.31, 0.52, 0.5], [0.77, 0.18, 0.9]])";
+    setAlpha(R"([{"type": "halfSpace", "point": [0, 0, 2], "normal": [0, 0, 1], "value": 1}])");
+    make(R"({"type": "interfaceHeight", "name": "full", )" + gauges + "}")->execute(0.0, true);
+    setAlpha(R"([{"type": "halfSpace", "point": [0, 0, 0.61], "normal": [0, 0, 1], "value": 1}])");
+    make(R"({"type": "interfaceHeight", "name": "layer", )" + gauges + "}")->execute(0.0, true);
+    for (int k = 1; k <= 2; ++k) {
+        EXPECT_NEAR(rows("full")[0][k], 1.0, 1e-12);
+        EXPECT_NEAR(rows("layer")[0][k], 0.61, 0.15 * 0.2);  // measured 0.014 and 0.023
+    }
+}
+
+TEST_F(VofFunctions, InterfaceHeightNeedsAnUpDirectionAndTheMesh) {
+    EXPECT_THAT(errorOf(R"({"type": "interfaceHeight", "name": "g", "points": [[0.5, 0.5, 0.05]]})"),
+                HasSubstr("no gravity, so the gauges need \"direction\""));
+    EXPECT_THAT(errorOf(R"({"type": "interfaceHeight", "name": "g", "points": [[1.5, 0.5, 0.05]], "direction": [0, 1, 0]})"),
+                HasSubstr("the vertical line through point 0 (1.500000, 0.500000, 0.050000) misses the mesh"));
 }
 
 }  // namespace
