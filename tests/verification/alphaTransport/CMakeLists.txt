@@ -1,4 +1,5 @@
-numels_add_verification_test(NAME alphaTransportVerification SOURCES ShearFlowTest.cpp ObliqueStepTest.cpp ObliqueStepExact.cpp)
+numels_add_verification_test(NAME alphaTransportVerification SOURCES ShearFlowTest.cpp ObliqueStepTest.cpp ObliqueStepExact.cpp
+  TranslatingColumnTest.cpp)
 numels_add_verification_test(NAME alphaTransportLongVerification SOURCES LongTest.cpp ObliqueStepExact.cpp LABELS long)
 # Prints every scheme's errors on every grid (the tables of the case READMEs); not a test.
 add_executable(alphaTransportReport AlphaTransportReport.cpp ObliqueStepExact.cpp)
