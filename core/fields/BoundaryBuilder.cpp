@@ -1,6 +1,7 @@
 #include "fields/BoundaryBuilder.hpp"
 
 #include "dictionary/Suggest.hpp"
+#include "fields/PatchSelection.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -9,23 +10,6 @@
 
 namespace numels::fields {
 
-namespace {
-
-// A key of the boundary section that is not a patch name but a regular
-// expression over patch names (OpenFOAM's "(left|right)" or ".*Wall" keys).
-bool isPattern(const std::string& key) { return key.find_first_of(".*+?[](|)^$\\") != std::string::npos; }
-
-std::optional<std::regex> patternOf(const Dict& boundary, const std::string& key) {
-    if (!isPattern(key)) return std::nullopt;
-    try {
-        return std::regex(key, std::regex::ECMAScript);
-    } catch (const std::regex_error& e) {
-        boundary.fail("\"" + key + "\" is neither a patch nor a valid regular expression (" + e.what() + ")", key);
-    }
-}
-
-}  // namespace
-
 std::optional<Dict> conditionFor(const Dict& boundary, const std::string& patch, const std::string& field) {
     // An exact patch name wins over patterns; a patch two patterns give the
     // same field to is ambiguous, whatever their order.
@@ -33,7 +17,7 @@ std::optional<Dict> conditionFor(const Dict& boundary, const std::string& patch,
     std::optional<Dict> found;
     std::string first;
     for (const auto& key : boundary.keys()) {
-        const auto pattern = patternOf(boundary, key);
+        const auto pattern = patchPattern(key, boundary, key);
         if (!pattern || !std::regex_match(patch, *pattern) || !boundary.sub(key).has(field)) continue;
         if (found)
             boundary.fail("patch \"" + patch + "\" matches both \"" + first + "\" and \"" + key + "\" for field \"" +
@@ -55,7 +39,7 @@ void checkBoundarySection(const Dict& boundary, const mesh::PolyMesh& mesh, cons
                                   "\" by mesh.cyclic: the pair is interior now and takes no condition",
                               patchName);
         if (p < 0) {
-            if (const auto pattern = patternOf(boundary, patchName)) {
+            if (const auto pattern = patchPattern(patchName, boundary, patchName)) {
                 const auto names = mesh.patchNames();
                 if (std::none_of(names.begin(), names.end(), [&](const auto& n) { return std::regex_match(n, *pattern); }))
                     boundary.fail("the pattern \"" + patchName + "\" matches no patch\n  patches: " +
