@@ -71,7 +71,8 @@ ParamSpec IncompressibleFlow::solverParameters() {
 }
 
 IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const Dict& physicsSection)
-    : mesh_(context.mesh), time_(context.time), U_("U", context.mesh, Vec3::Zero()), p_("p", context.mesh, 0.0) {
+    : mesh_(context.mesh), time_(context.time), U_("U", context.mesh, Vec3::Zero()), p_("p", context.mesh, 0.0),
+      mu_("mu", context.mesh, 0.0) {
     const Case& c = context.theCase;
     const Dict physics = physicsSection.validated(physicsParameters(), "physics");
     ParamSpec phaseSpec;
@@ -121,6 +122,15 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
     fields::checkBoundarySection(boundary, mesh_, {"U", "p"});
     fields::buildBoundary(U_, boundary, context.store);
     fields::buildBoundary(p_, boundary, context.store);
+    // mu is not solved for; zeroGradient gives its face values to whatever samples it.
+    nlohmann::json muBoundary = nlohmann::json::object();
+    for (const auto& patch : mesh_.patches())
+        if (patch.type != mesh::PatchType::empty && patch.type != mesh::PatchType::symmetry)
+            muBoundary[patch.name] = {{"mu", "zeroGradient"}};
+    std::fill(mu_.data().begin(), mu_.data().end(), rho_ * nu_);
+    fields::buildBoundary(mu_, Dict::fromJson(muBoundary, boundary.file(), "boundary"), context.store);
+    mu_.correctBoundary();
+    context.store.addScalar("mu", &mu_);
 
     momentum_ = std::make_unique<MomentumPredictor>(U_, std::move(convectionScheme), *gradient_, *laplacian_,
                                                     std::move(solverU), theta_, solvedDirections(mesh_), context.store);

@@ -68,6 +68,7 @@ private:
 
     fields::CellField<Vec3> U_;
     fields::CellField<double> p_;
+    fields::CellField<double> mu_;  ///< rho nu, uniform: the dynamic viscosity [Pa s] loads are computed with
     std::vector<double> flux_;  ///< the volume flux through every face [m3/s]
     std::unique_ptr<fvm::GradientScheme> gradient_;
     std::unique_ptr<fvm::Laplacian> laplacian_;
