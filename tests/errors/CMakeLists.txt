@@ -83,6 +83,12 @@ numels_error_test(functionNameTakenByTheRun "the name \"alpha\" is taken by the 
                   check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"alpha\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]")
 numels_error_test(functionNameEscapesOutput "the name \"../../escaped\" names files under output/, so it must be a plain file name"
                   check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"../../escaped\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]")
+numels_error_test(forcesUnknownPatch "output.functions\\[0\\].patches: no patch \"lidd\" in the mesh; did you mean \"lid\"\\?"
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=output.functions=[{\"type\":\"forces\",\"name\":\"lid\",\"patches\":[\"lidd\"],\"centreOfRotation\":[0.5,0.5,0.05]}]")
+numels_error_test(forcesWithoutViscosity "viscosityField: this run has no dynamic viscosity field \"Mu\"; did you mean \"mu\"\\? \\(names are case-sensitive\\)"
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=output.functions=[{\"type\":\"forces\",\"name\":\"lid\",\"patches\":[\"lid\"],\"centreOfRotation\":[0.5,0.5,0.05],\"viscosityField\":\"Mu\"}]")
+numels_error_test(forcesWithoutFlow "pressureField: this run has no pressure field \"p\""
+                  check ${base} "--set=output.functions=[{\"type\":\"forces\",\"name\":\"walls\",\"patches\":[\"walls\"],\"centreOfRotation\":[0,0,0]}]")
 numels_error_test(bodiesNotReadYet "bodies: no solver mode reads \"bodies\" yet"
                   check ${base} "--set=bodies=[{\"name\":\"hull\"}]")
 

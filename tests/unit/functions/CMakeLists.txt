@@ -1,4 +1,4 @@
-# Function objects (plugins/functions) and the cell locator (core/fields).
-numels_add_unit_test(NAME test_functions SOURCES FunctionObjectTest.cpp
+# Function objects (plugins/functions), the load sums under forces (core/fvm) and the cell locator (core/fields).
+numels_add_unit_test(NAME test_functions SOURCES FunctionObjectTest.cpp ForcesTest.cpp
   LIBRARIES numels_functions_objects numels_mesh_objects numels_boundary_objects)
 target_include_directories(test_functions PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/fields)
