@@ -1,1 +1,1 @@
-numels_add_verification_test(NAME channelVerification SOURCES ChannelTest.cpp)
+numels_add_verification_test(NAME channelVerification SOURCES ChannelTest.cpp ChannelForcesTest.cpp)
