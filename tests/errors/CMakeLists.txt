@@ -88,6 +88,12 @@ numels_error_test(gaugesWithoutGravityNeedADirection
                   check ${base} "--set=output.functions=[{\"type\":\"interfaceHeight\",\"name\":\"gauges\",\"points\":[[0.5,0.5,0.05]]}]")
 numels_error_test(sinusoidalSurfaceNeedsUp "missing required key \"up\" .* for sinusoidalSurface"
                   check ${base} "--set=initial.alpha={\"value\":0,\"regions\":[{\"type\":\"sinusoidalSurface\",\"level\":0.5,\"amplitude\":0.1,\"wavelength\":2,\"value\":1}]}")
+numels_error_test(forcesUnknownPatch "output.functions\\[0\\].patches: no patch \"lidd\" in the mesh; did you mean \"lid\"\\?"
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=output.functions=[{\"type\":\"forces\",\"name\":\"lid\",\"patches\":[\"lidd\"],\"centreOfRotation\":[0.5,0.5,0.05]}]")
+numels_error_test(forcesWithoutViscosity "viscosityField: this run has no dynamic viscosity field \"Mu\"; did you mean \"mu\"\\? \\(names are case-sensitive\\)"
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=output.functions=[{\"type\":\"forces\",\"name\":\"lid\",\"patches\":[\"lid\"],\"centreOfRotation\":[0.5,0.5,0.05],\"viscosityField\":\"Mu\"}]")
+numels_error_test(forcesWithoutFlow "pressureField: this run has no pressure field \"p\""
+                  check ${base} "--set=output.functions=[{\"type\":\"forces\",\"name\":\"walls\",\"patches\":[\"walls\"],\"centreOfRotation\":[0,0,0]}]")
 numels_error_test(bodiesNotReadYet "bodies: no solver mode reads \"bodies\" yet"
                   check ${base} "--set=bodies=[{\"name\":\"hull\"}]")
 
