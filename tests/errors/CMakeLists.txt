@@ -152,3 +152,22 @@ numels_error_test(boundaryPatternMatchesNothing "the pattern \"wal[.][*]s2\" mat
                   check ${base} "--set=boundary={\"wal.*s2\":{\"alpha\":\"zeroGradient\"},\"inlet\":{\"alpha\":\"zeroGradient\"}}")
 add_test(NAME errors.listSectionKeys COMMAND ${expectSuccess} "writeControl +one of +\"adjustableRunTime\"" ${numels} list time)
 set_tests_properties(errors.listSectionKeys PROPERTIES LABELS "errors;quick")
+
+# twoPhase: bad phases, initial alpha, gravity and free-surface conditions, each before any step.
+set(stillWater ${PROJECT_SOURCE_DIR}/cases/stillWater)
+numels_error_test(twoPhaseWithoutPhase2 "physics.phase2: expected object, found null"
+                  check ${stillWater} "--set=physics.phase2=null")
+numels_error_test(twoPhaseNonPositiveDensity "physics.phase1.rho: expected a positive density"
+                  check ${stillWater} --set physics.phase1.rho=0)
+numels_error_test(twoPhaseNegativeViscosity "physics.phase2.nu: expected a non-negative viscosity"
+                  check ${stillWater} --set physics.phase2.nu=-1)
+numels_error_test(twoPhaseAlphaOutsideZeroOne "initial.alpha: the initial volume fraction must lie in \\[0, 1\\]"
+                  check ${stillWater} --set initial.alpha.value=1.5)
+numels_error_test(twoPhaseGravityNotAVector "physics.gravity: expected 3-vector \\[m/s2\\], found \\[0,-9.81\\]"
+                  check ${stillWater} "--set=physics.gravity=[0,-9.81]")
+numels_error_test(freeSurfaceConditionOnTheWrongField "boundary.walls.alpha: fixedFluxPressure balances gravity on p_rgh; it cannot serve \"alpha\""
+                  check ${stillWater} --set boundary.walls.alpha=fixedFluxPressure)
+numels_error_test(prghPressureOnAVector "boundary.walls.U.type: unknown vector boundary \"prghPressure\""
+                  check ${stillWater} "--set=boundary.walls.U={\"type\":\"prghPressure\",\"p\":0}")
+numels_error_test(prghPressureOnTheWrongField "prghPressure sets p_rgh from a pressure; it cannot serve \"alpha\""
+                  check ${stillWater} "--set=boundary.walls.alpha={\"type\":\"prghPressure\",\"p\":0}")
