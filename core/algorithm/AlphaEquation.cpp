@@ -79,6 +79,21 @@ void AlphaEquation::faceWeights(std::span<const double> phi, std::span<const dou
     interpolationSeconds_ += seconds(t0, Clock::now());
 }
 
+void AlphaEquation::faceFraction(std::span<const double> flux, double deltaT, std::span<double> fraction) {
+    boundaryInflow(inflow_);
+    faceWeights(alpha_.values(), flux, inflow_, deltaT);
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const Index nInternal = mesh_.nInternalFaces();
+    for (Index f = 0; f < nInternal; ++f) {
+        const bool forward = flux[f] >= 0.0;
+        const double donor = alpha_[forward ? own[f] : nei[f]], acceptor = alpha_[forward ? nei[f] : own[f]];
+        fraction[f] = donor + beta_[f] * (acceptor - donor);
+    }
+    for (Index f = nInternal; f < mesh_.nFaces(); ++f)
+        fraction[f] = flux[f] < 0 ? inflow_[f - nInternal] : alpha_[own[f]];
+}
+
 void AlphaEquation::beginStep(std::span<const double> fluxOld, double deltaT) {
     std::copy(alpha_.values().begin(), alpha_.values().end(), alphaOld_.begin());
     boundaryInflow(inflowOld_);

@@ -40,6 +40,11 @@ public:
     /// alpha at t + dt with the new flux (boundary conditions already at t + dt).
     void solve(std::span<const double> fluxNew, double deltaT);
 
+    /// alpha's face value on every face from the current alpha and `flux`,
+    /// with the scheme's weights (CICSAM's bounded downwinding; the inflow
+    /// value or the cell's on the boundary): the face fraction the next
+    /// transport would use, for a mass flux consistent with it.
+    void faceFraction(std::span<const double> flux, double deltaT, std::span<double> fraction);
     /// The face flux of alpha of the last step [m3/s].
     std::span<const double> alphaFlux() const { return alphaFlux_; }
     int iterations() const { return iterations_; }

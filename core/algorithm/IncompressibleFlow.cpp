@@ -177,12 +177,7 @@ double IncompressibleFlow::flowPass(int) {
     momentumSeconds_ += seconds(t0, t1);
     pressureSeconds_ += seconds(t1, Clock::now());
     // The outer residual: the change of U over this pass, relative to max |U|.
-    double dU = 0, Umax = 0;
-    for (Index c = 0; c < mesh_.nCells(); ++c) {
-        dU = std::max(dU, (U_[c] - Upass_[c]).norm());
-        Umax = std::max(Umax, U_[c].norm());
-    }
-    outerResidual_ = Umax > 0 ? dU / Umax : 0.0;
+    outerResidual_ = relativeVelocityChange(U_.values(), Upass_);
     return outerResidual_;
 }
 
@@ -200,13 +195,9 @@ void IncompressibleFlow::finishStep(double deltaT) {
     // Mass conservation of the step and the change of U.
     fvm::netOutflow(mesh_, flux_, work_);
     continuityError_ = 0;
-    double dU = 0, Umax = 0;
-    for (Index c = 0; c < nC; ++c) {
+    for (Index c = 0; c < nC; ++c)
         continuityError_ = std::max(continuityError_, std::abs(work_[c]) / mesh_.geometry().V[c]);
-        dU = std::max(dU, (U_[c] - Ustart_[c]).norm());
-        Umax = std::max(Umax, U_[c].norm());
-    }
-    change_ = Umax > 0 ? dU / (deltaT * Umax) : 0.0;
+    change_ = relativeVelocityChange(U_.values(), Ustart_) / deltaT;
     if (steadyTolerance_ > 0 && change_ < steadyTolerance_) steady_ = true;
 }
 

@@ -1,8 +1,19 @@
 #include "algorithm/OuterCorrectors.hpp"
 
+#include <algorithm>
+
 #include "dictionary/Dict.hpp"
 
 namespace numels::algorithm {
+
+double relativeVelocityChange(std::span<const Vec3> now, std::span<const Vec3> before) {
+    double dU = 0, Umax = 0;
+    for (std::size_t c = 0; c < now.size(); ++c) {
+        dU = std::max(dU, (now[c] - before[c]).norm());
+        Umax = std::max(Umax, now[c].norm());
+    }
+    return Umax > 0 ? dU / Umax : 0.0;
+}
 
 OuterCorrectors::OuterCorrectors(int maxPasses, double tolerance) : maxPasses_(maxPasses), tolerance_(tolerance) {}
 

@@ -9,10 +9,16 @@
 // measure (the mode's outer residual; later also pose and load changes)
 // falls below 1e-6. outerTolerance 0 runs every pass (the default).
 #include "Export.hpp"
+#include "Types.hpp"
+
+#include <span>
 #include "dictionary/Dict.hpp"
 #include "dictionary/ParamSpec.hpp"
 
 namespace numels::algorithm {
+
+/// The outer residual of a flow pass: max |U - U_before| / max |U| (0 at rest).
+NUMELS_API double relativeVelocityChange(std::span<const Vec3> now, std::span<const Vec3> before);
 
 class NUMELS_API OuterCorrectors {
 public:

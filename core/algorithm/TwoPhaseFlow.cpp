@@ -118,7 +118,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
         solvers.fail("expected a cell index below " + std::to_string(mesh_.nCells()), "pRefCell");
 
     const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
-    for (auto* v : {&flux_, &fluxOld_, &alphaFace_, &massFlux_, &rhoFace_, &inverseRhoFace_, &muFace_, &bodyForce_,
+    for (auto* v : {&flux_, &alphaFace_, &massFlux_, &rhoFace_, &inverseRhoFace_, &muFace_, &bodyForce_,
                     &pressureCoefficient_, &ghFace_})
         v->assign(nF, 0.0);
     for (auto* v : {&ghCell_, &work_}) v->assign(nC, 0.0);
@@ -171,18 +171,14 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     context.store.addSolveStats("U", momentum_->statsPointer());
     context.store.addSolveStats("p_rgh", pressure_->statsPointer());
 
-    // The initial flux: the interpolated initial velocity; the face fraction: linear.
+    // The initial flux: the interpolated initial velocity.
     const auto& g = mesh_.geometry();
     U_.updateBoundary(time_.time());
     for (Index f = 0; f < mesh_.nInternalFaces(); ++f) {
         const Index o = mesh_.owner()[f], n = mesh_.neighbour()[f];
         flux_[f] = (g.w[f] * U_[o] + (1.0 - g.w[f]) * U_[n]).dot(g.Sf[f]);
-        alphaFace_[f] = g.w[f] * alpha_[o] + (1.0 - g.w[f]) * alpha_[n];
     }
-    for (Index f = mesh_.nInternalFaces(); f < nF; ++f) {
-        flux_[f] = U_.boundaryFaceValue(f).dot(g.Sf[f]);
-        alphaFace_[f] = alpha_.boundaryFaceValue(f);
-    }
+    for (Index f = mesh_.nInternalFaces(); f < nF; ++f) flux_[f] = U_.boundaryFaceValue(f).dot(g.Sf[f]);
     updateProperties();
     pRgh_.updateBoundary(time_.time());
     momentum_->syncComponents();
@@ -216,7 +212,6 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     context.state.add("p_rgh", pRgh_.values());
     context.state.add("alpha", alpha_.values());
     context.state.add("phi", std::span<double>(flux_));
-    context.state.add("alphaFace", std::span<double>(alphaFace_));
 }
 
 void TwoPhaseFlow::updateProperties() {
@@ -262,27 +257,14 @@ void TwoPhaseFlow::updateStaticPressure() {
     }
 }
 
-void TwoPhaseFlow::updateMassFlux() {
+void TwoPhaseFlow::updateMassFlux(double deltaT) {
+    // alpha's face fraction from alpha^n and the current flux, as the
+    // transport will take it: the water a face carries never exceeds what
+    // its donor cell holds (the scheme's bound), so a light cell is never
+    // asked to give more mass than it has.
+    alphaEquation_->faceFraction(flux_, deltaT, alphaFace_);
     const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
     for (Index f = 0; f < mesh_.nFaces(); ++f) massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux_[f];
-}
-
-void TwoPhaseFlow::updateFaceFraction(std::span<const double> alphaFlux, std::span<const double> fluxOld) {
-    // alpha_f = F_alpha / F of the theta-weighted flux the transport used;
-    // where that flux vanishes, the linear interpolate.
-    const auto& g = mesh_.geometry();
-    const Index nInternal = mesh_.nInternalFaces();
-    for (Index f = 0; f < mesh_.nFaces(); ++f) {
-        const double th = alphaEquation_->theta();
-        const double F = th * flux_[f] + (1.0 - th) * fluxOld[f];
-        const double scale = 1e-12 * g.magSf[f] * std::cbrt(g.V[mesh_.owner()[f]]);
-        double a;
-        if (std::abs(F) > scale) a = alphaFlux[f] / F;
-        else if (f < nInternal)
-            a = g.w[f] * alpha_[mesh_.owner()[f]] + (1.0 - g.w[f]) * alpha_[mesh_.neighbour()[f]];
-        else a = alpha_.boundaryFaceValue(f);
-        alphaFace_[f] = std::clamp(a, 0.0, 1.0);
-    }
 }
 
 void TwoPhaseFlow::stateRestored(double t) {
@@ -315,9 +297,8 @@ double TwoPhaseFlow::interfaceCourant(double deltaT) {
 
 void TwoPhaseFlow::beginStep(double t, double deltaT) {
     // Old-time halves with the flux, properties and boundary values of t^n.
-    std::copy(flux_.begin(), flux_.end(), fluxOld_.begin());
     updateProperties();
-    updateMassFlux();
+    updateMassFlux(deltaT);
     momentum_->beginStep(massFlux_, muFace_, deltaT);
     alphaEquation_->beginStep(flux_, deltaT);
     alpha_.updateBoundary(t + deltaT);
@@ -334,7 +315,7 @@ double TwoPhaseFlow::flowPass(int) {
     std::copy(U_.values().begin(), U_.values().end(), Upass_.begin());
     const auto t0 = Clock::now();
     // Mesh placement of a moving grid goes here (before the flow).
-    updateMassFlux();
+    updateMassFlux(dt);
     pressure_->faceAcceleration(inverseRhoFace_, bodyForce_, *reconstruction_, acceleration_);
     momentum_->transposeViscousTerm(muFace_, transpose_);
     momentum_->predict(massFlux_, muFace_, acceleration_, dt);
@@ -347,18 +328,12 @@ double TwoPhaseFlow::flowPass(int) {
     momentumSeconds_ += seconds(t0, t1);
     pressureSeconds_ += seconds(t1, Clock::now());
     // The outer residual: the change of U over this pass, relative to max |U|.
-    double dU = 0, Umax = 0;
-    for (Index c = 0; c < mesh_.nCells(); ++c) {
-        dU = std::max(dU, (U_[c] - Upass_[c]).norm());
-        Umax = std::max(Umax, U_[c].norm());
-    }
-    return Umax > 0 ? dU / Umax : 0.0;
+    return relativeVelocityChange(U_.values(), Upass_);
 }
 
 void TwoPhaseFlow::transport(double, double deltaT) {
     const auto t0 = Clock::now();
     alphaEquation_->solve(flux_, deltaT);
-    updateFaceFraction(alphaEquation_->alphaFlux(), fluxOld_);
     updateProperties();
     updateStaticPressure();
     alphaSeconds_ += seconds(t0, Clock::now());

@@ -8,8 +8,9 @@
 //   beginStep  rho, mu from alpha^n; face values; the explicit halves with the
 //              flux and boundary values of t^n; boundaries to t + dt
 //   flowPass   (nOuterCorrectors times) mass flux m_f = rho_f^alpha F_f, with
-//              rho_f^alpha from the face fraction the last alpha step moved,
-//              so momentum is carried as the mass was; momentum predictor;
+//              rho_f^alpha from alpha's face fraction (CICSAM's weights on
+//              alpha^n and the current flux: what the transport will move),
+//              so momentum is carried as the mass is; momentum predictor;
 //              projection for p_rgh = p - rho gh with gravity as a face force
 //   transport  alpha^{n+1} with the final flux (paper order), then rho, mu, p
 //   finishStep non-finite check, water volume, bounds of alpha
@@ -78,9 +79,7 @@ private:
     /// p = p_rgh + rho gh in cells and on boundary faces.
     void updateStaticPressure();
     /// The mass flux m_f = rho_f^alpha F_f of the current flux.
-    void updateMassFlux();
-    /// alpha's face fraction of the last transport, from its face flux.
-    void updateFaceFraction(std::span<const double> alphaFlux, std::span<const double> fluxOld);
+    void updateMassFlux(double deltaT);
 
     const mesh::PolyMesh& mesh_;
     const time::TimeControl& time_;
@@ -94,8 +93,7 @@ private:
     fields::CellField<Vec3> U_;
     fields::CellField<double> pRgh_, p_, alpha_, rho_, mu_;
     std::vector<double> flux_;        ///< volume flux F [m3/s]
-    std::vector<double> fluxOld_;     ///< F at t^n, for alpha's face fraction
-    std::vector<double> alphaFace_;   ///< alpha's face fraction of the last transport
+    std::vector<double> alphaFace_;   ///< alpha's face fraction for the mass flux
     std::vector<double> massFlux_;    ///< m_f [kg/s]
     std::vector<double> rhoFace_, inverseRhoFace_, muFace_, bodyForce_, pressureCoefficient_;
     std::vector<double> ghFace_, ghCell_, work_;
