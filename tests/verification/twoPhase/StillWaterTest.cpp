@@ -84,3 +84,26 @@ TEST(StillWater, DistortedTankStaysStill) {
 
 }  // namespace
 }  // namespace numels::verification
+
+namespace numels::verification {
+namespace {
+
+// The forces function object on a two-phase run: the walls of the closed
+// tank carry the weight of its water and air, sum_f p_f S_f = -(rho_w + rho_a) g
+// (0.5 m x 1 m x 0.05 m) along y, from p's boundary values (p_rgh + rho gh on
+// the faces), with no net x force and no shear at rest.
+TEST(StillWater, WallsCarryTheWeightOfWaterAndAir) {
+    TwoPhaseRun r("stillWater", {"time.endTime=0.05", "output.fields=[]",
+                                 R"(output.functions=[{"type": "forces", "name": "tank", "patches": ["walls"],
+                                    "centreOfRotation": [0.5, 0, 0.025]}])"});
+    r.loop->run();  // as `numels run` does: function objects write their histories
+    const auto forces = ReferenceTable::read(r.outputDir / "history" / "tank.csv");
+    auto last = [&](const std::string& column) { return forces.column(column).back(); };
+    const double weight = (rhoWater + rhoAir) * g * 0.5 * 1.0 * 0.05;
+    EXPECT_NEAR(last("Fp_y [N]"), -weight, 1e-10 * weight);
+    EXPECT_LT(std::abs(last("Fp_x [N]")), 1e-10 * weight);
+    EXPECT_LT(std::abs(last("Fv_y [N]")), 1e-10 * weight);
+}
+
+}  // namespace
+}  // namespace numels::verification
