@@ -51,7 +51,10 @@ ParamSpec BlockMesh::parameters() {
                   "the blocks: {\"min\", \"max\"} or {\"vertices\"}, with \"cells\", \"grading\", \"patches\"")
         .required("patches", ParamType::object, "",
                   "every patch with its type: {\"inlet\": {\"type\": \"patch\"}, ...}")
-        .optional("scale", ParamType::number, 1.0, "", "factor applied to all coordinates");
+        .optional("scale", ParamType::number, 1.0, "", "factor applied to all coordinates")
+        .optional("refinement", ParamType::number, 1.0, "",
+                  "factor applied to every block's cell counts, rounded (2: twice as fine; 0.5: half); "
+                  "a direction of one cell, the empty one of a 2-D case, stays one cell");
     return spec;
 }
 
@@ -71,7 +74,10 @@ BlockMesh::BlockMesh(const MeshSourceContext&, const Dict& dict) {
 
     const auto list = dict.list("blocks");
     if (list.empty()) dict.fail("expected at least one block", "blocks");
-    for (const auto& b : list) blocks_.emplace_back(b, scale);
+    const double refinement = dict.get<double>("refinement");
+    if (!(refinement > 0))
+        dict.fail("expected a positive factor, found " + Dict::show(dict.json().at("refinement")), "refinement");
+    for (const auto& b : list) blocks_.emplace_back(b, scale, refinement);
 
     std::set<std::string> used;
     long long nCells = 0, nPoints = 0;

@@ -49,7 +49,7 @@ ParamSpec HexBlock::parameters() {
     return spec;
 }
 
-HexBlock::HexBlock(const Dict& raw, double scale) {
+HexBlock::HexBlock(const Dict& raw, double scale, double refinement) {
     const Dict dict = raw.validated(parameters(), "a block");
     whereBlock_ = dict.where();
     where_ = dict.where("patches");
@@ -82,8 +82,8 @@ HexBlock::HexBlock(const Dict& raw, double scale) {
         if (cells[d] < 1)
             dict.fail("expected at least 1 cell in each direction, found " + Dict::show(dict.json().at("cells")),
                       "cells");
-        n_[d] = cells[d];
-        total *= cells[d] + 1;
+        n_[d] = cells[d] == 1 ? 1 : std::max(1, static_cast<int>(std::lround(cells[d] * refinement)));
+        total *= n_[d] + 1;
     }
     if (total > std::numeric_limits<Index>::max() / 4)
         dict.fail("too many cells for the mesh index type (build with NUMELS_INDEX64)", "cells");

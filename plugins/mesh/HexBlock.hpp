@@ -32,7 +32,8 @@ public:
     static ParamSpec parameters();
 
     /// Reads a block from its dictionary (validated here); coordinates are multiplied by `scale`.
-    HexBlock(const Dict& dict, double scale);
+    /// `refinement` multiplies the cell counts (rounded; one cell stays one).
+    HexBlock(const Dict& dict, double scale, double refinement = 1.0);
 
     Index ni() const { return n_[0]; }
     Index nj() const { return n_[1]; }
