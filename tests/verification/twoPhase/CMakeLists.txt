@@ -1,1 +1,2 @@
 numels_add_verification_test(NAME twoPhaseVerification SOURCES StillWaterTest.cpp DamBreakTest.cpp DamBreak3DTest.cpp)
+numels_add_verification_test(NAME twoPhaseLongVerification SOURCES DamBreak3DLongTest.cpp LABELS long)
