@@ -24,13 +24,17 @@ double firstTimeAbove(const std::vector<double>& t, const std::vector<double>& v
 }
 
 TEST(DamBreak3D, CoarseGridFirstImpactOnTheBox) {
-    TwoPhaseRun r("damBreak3D", {"mesh.refinement=0.5", "time.endTime=0.6", "output.fields=[]"});
-    double minAlpha = 1, maxAlpha = 0, volumeChange = 0;
-    // As `numels run` does, with the function objects; the bounds after each step.
-    r.loop->run();
-    minAlpha = r.solver->minAlpha();
-    maxAlpha = r.solver->maxAlpha();
-    volumeChange = std::abs(r.solver->waterVolume() / r.solver->initialWaterVolume() - 1);
+    // alpha's implicit iterations to 1e-8: at the default 1e-6 the sum of the
+    // residual is small but single cells undershoot to -6.5e-4 in this flow.
+    TwoPhaseRun r("damBreak3D", {"mesh.refinement=0.5", "time.endTime=0.6", "output.fields=[]",
+                                 R"(solvers.alpha={"tolerance": 1e-8})"});
+    r.loop->run();  // as `numels run` does, with the function objects
+    const double volumeChange = std::abs(r.solver->waterVolume() / r.solver->initialWaterVolume() - 1);
+    // The bounds of every step, from the solver's history.
+    const auto solver = ReferenceTable::read(r.outputDir / "history" / "solver.csv");
+    double minAlpha = 1, maxAlpha = 0;
+    for (double a : solver.column("alphaMin")) minAlpha = std::min(minAlpha, a);
+    for (double a : solver.column("alphaMax")) maxAlpha = std::max(maxAlpha, a);
 
     const auto probes = ReferenceTable::read(r.outputDir / "history" / "pressure.csv");
     const double arrival = firstTimeAbove(probes.column("t [s]"), probes.column("p@0"), 1000.0);
@@ -39,7 +43,7 @@ TEST(DamBreak3D, CoarseGridFirstImpactOnTheBox) {
     const auto water = ReferenceTable::read(r.outputDir / "history" / "water.csv");
     double worstChange = 0;
     for (double c : water.column("relative change")) worstChange = std::max(worstChange, std::abs(c));
-    std::printf("P1 > 1 kPa at %.4f s (measured %.4f s); water volume change %.2e (history %.2e); alpha at the end "
+    std::printf("P1 > 1 kPa at %.4f s (measured %.4f s); water volume change %.2e (history %.2e); alpha over the run "
                 "[%.2e, 1%+.2e]\n",
                 arrival, measuredArrival, volumeChange, worstChange, minAlpha, maxAlpha - 1);
     RecordProperty("arrivalP1", std::to_string(arrival));
