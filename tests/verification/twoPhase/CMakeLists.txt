@@ -1,1 +1,1 @@
-numels_add_verification_test(NAME twoPhaseVerification SOURCES StillWaterTest.cpp DamBreakTest.cpp)
+numels_add_verification_test(NAME twoPhaseVerification SOURCES StillWaterTest.cpp DamBreakTest.cpp DamBreakObstacleTest.cpp)
