@@ -1,5 +1,5 @@
 # Benchmarks: timing, not tests (not in ctest). Build and run:
-#   ninja -C build alphaTransportBench cavityBench && build/tests/alphaTransportBench && build/tests/cavityBench
+#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench && build/tests/alphaTransportBench && ...
 add_executable(alphaTransportBench AlphaTransportBench.cpp)
 target_link_libraries(alphaTransportBench PRIVATE numels_verification_support)
 target_compile_options(alphaTransportBench PRIVATE ${NUMELS_WARNINGS})
@@ -11,3 +11,9 @@ target_link_libraries(cavityBench PRIVATE numels_verification_support)
 target_compile_options(cavityBench PRIVATE ${NUMELS_WARNINGS})
 set_target_properties(cavityBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(cavityBench numels_all_plugins)
+
+add_executable(damBreakObstacleBench DamBreakObstacleBench.cpp)
+target_link_libraries(damBreakObstacleBench PRIVATE numels_verification_support)
+target_compile_options(damBreakObstacleBench PRIVATE ${NUMELS_WARNINGS})
+set_target_properties(damBreakObstacleBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(damBreakObstacleBench numels_all_plugins)
