@@ -74,7 +74,7 @@ def foam_list(path):
 C, _ = foam_list(os.path.join(of, '0', 'C'))
 V, _ = foam_list(os.path.join(of, '0', 'V'))
 
-def floor_front(alpha, band=0.006):
+def floor_front(alpha, band=0.006):  # band=1: every row, the leading edge
     # cases/damBreakObstacle's interfaceFront: cells within 6 mm of the floor;
     # from each cell with alpha >= 0.5, interpolated to 0.5 towards the next cell
     # of its row when that one holds less; a wall ahead (the obstacle, the right
@@ -106,6 +106,7 @@ def at(hist, t):
     return float('nan')
 
 front = history(os.path.join(ours, 'output', 'history', 'floorFront.csv'), 'front [m]')
+edge = history(os.path.join(ours, 'output', 'history', 'leadingEdge.csv'), 'front [m]')
 volume = history(os.path.join(ours, 'output', 'history', 'solver.csv'), 'water volume change')
 alpha0, _ = foam_list(os.path.join(of, '0', 'alpha.water'))
 volume0 = sum(a * v for a, v in zip(alpha0, V))
@@ -119,11 +120,15 @@ print("|---|---|---|---|")
 print(f"| numels | {tn:.2f} | {steps_numels} | {tn / 2268 / steps_numels * 1e6:.2f} |")
 print(f"| interFoam | {tf:.2f} | {steps_foam} | {tf / 2268 / steps_foam * 1e6:.2f} |")
 print(f"\nnumels / interFoam wall time: {statistics.median(ratios):.2f} (pairs: {', '.join(f'{r:.2f}' for r in ratios)})\n")
-print("| t [s] | front numels [m] | front interFoam [m] | volume change numels | volume change interFoam |")
-print("|---|---|---|---|---|")
+print("front: along the floor (cells within 6 mm of it); leading edge: the largest x of alpha >= 0.5 anywhere")
+print()
+print("| t [s] | front numels [m] | front interFoam [m] | leading edge numels [m] | leading edge interFoam [m] | "
+      "volume change numels | volume change interFoam |")
+print("|---|---|---|---|---|---|---|")
 times = sorted((float(d), d) for d in os.listdir(of) if re.fullmatch(r'[0-9.e-]+', d) and float(d) > 0)
 for t, d in times:
     alpha, _ = foam_list(os.path.join(of, d, 'alpha.water'))
     vf = sum(a * v for a, v in zip(alpha, V)) / volume0 - 1
-    print(f"| {t:g} | {at(front, t):.4f} | {floor_front(alpha):.4f} | {at(volume, t):.1e} | {vf:.1e} |")
+    print(f"| {t:g} | {at(front, t):.4f} | {floor_front(alpha):.4f} | {at(edge, t):.4f} | {floor_front(alpha, 1.0):.4f} | "
+          f"{at(volume, t):.1e} | {vf:.1e} |")
 PY
