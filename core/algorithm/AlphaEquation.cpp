@@ -133,6 +133,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
                 sum += std::abs(residualCells_[c]);
             }
             residual_ = sum / scale;
+            if (k == 0) stats_.initialResidual = residual_;
             if (residual_ < tolerance_ || k == maxIterations_) {
                 updateSeconds_ += seconds(t1, Clock::now());
                 break;
@@ -147,6 +148,9 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
         }
     }
 
+    stats_.iterations = iterations_;
+    stats_.finalResidual = residual_;
+    stats_.converged = theta_ == 0.0 || residual_ < tolerance_;
     // The update in flux form with the face flux of alpha: conservative
     // whatever the iterations reached.
     const auto t2 = Clock::now();

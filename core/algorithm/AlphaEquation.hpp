@@ -17,6 +17,7 @@
 #include "fields/CellField.hpp"
 #include "fvm/ConvectionKernels.hpp"
 #include "fvm/FaceInterpolation.hpp"
+#include "linear/LinearSolver.hpp"
 
 #include <memory>
 #include <vector>
@@ -48,6 +49,9 @@ public:
     /// The face flux of alpha of the last step [m3/s].
     std::span<const double> alphaFlux() const { return alphaFlux_; }
     int iterations() const { return iterations_; }
+    /// The last solve as a linear solve's statistics (for the run's warnings
+    /// about unconverged solves and the residuals function object).
+    const linear::SolveStats* statsPointer() const { return &stats_; }
     double residual() const { return residual_; }
     double theta() const { return theta_; }
 
@@ -73,6 +77,7 @@ private:
     fvm::ConvectionOperator jacobian_;
     int iterations_ = 0;
     double residual_ = 0;
+    linear::SolveStats stats_{};
     double interpolationSeconds_ = 0, updateSeconds_ = 0;
 };
 

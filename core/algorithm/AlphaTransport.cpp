@@ -85,6 +85,7 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
     fields::checkBoundarySection(boundary, mesh_, {"alpha"});
     fields::buildBoundary(alpha_, boundary, context.store);
     equation_ = std::make_unique<AlphaEquation>(alpha_, std::move(scheme), theta, settings);
+    context.store.addSolveStats("alpha", equation_->statsPointer());
 
     fvm::prescribedFlux(mesh_, *velocity_, time_.time(), flux_);
     alpha_.updateBoundary(time_.time());

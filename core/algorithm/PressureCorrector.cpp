@@ -18,7 +18,9 @@ bool boundaryFixesLevel(const fvm::LduSystem& eq) {
     double diag = 0, offDiagonal = 0;
     for (double d : eq.diag) diag += std::abs(d);
     for (std::size_t f = 0; f < eq.upper.size(); ++f) offDiagonal += std::abs(eq.upper[f]) + std::abs(eq.lower[f]);
-    return diag - offDiagonal > 1e-12 * diag;
+    // The margin is far above the round-off of the two sums (about N eps) and far
+    // below one fixed face's share of the diagonal (about 1/(6 N)).
+    return diag - offDiagonal > 1e-9 * diag;
 }
 
 }  // namespace

@@ -170,6 +170,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
                                                     pRefCell_, 0.0);
     context.store.addSolveStats("U", momentum_->statsPointer());
     context.store.addSolveStats("p_rgh", pressure_->statsPointer());
+    context.store.addSolveStats("alpha", alphaEquation_->statsPointer());
 
     // The initial flux: the interpolated initial velocity.
     const auto& g = mesh_.geometry();
