@@ -171,6 +171,15 @@ std::vector<double> ReferenceTable::column(const std::string& name) const {
     return out;
 }
 
+TwoPhaseBounds twoPhaseBounds(const std::filesystem::path& outputDir) {
+    const auto history = ReferenceTable::read(outputDir / "history" / "solver.csv");
+    TwoPhaseBounds b{0, 1e300, -1e300};
+    for (double v : history.column("water volume change")) b.volumeChange = std::max(b.volumeChange, std::abs(v));
+    for (double v : history.column("alphaMin")) b.minAlpha = std::min(b.minAlpha, v);
+    for (double v : history.column("alphaMax")) b.maxAlpha = std::max(b.maxAlpha, v);
+    return b;
+}
+
 double depthOf(const mesh::PolyMesh& mesh) {
     if (!mesh.isTwoDimensional()) return 1.0;
     double lo = 1e300, hi = -1e300;

@@ -73,6 +73,13 @@ struct ReferenceTable {
     std::vector<double> column(const std::string& name) const;
 };
 
+/// What a twoPhase run's history (output/history/solver.csv) says of its
+/// water: the largest |relative volume change| and the range of alpha over all steps.
+struct TwoPhaseBounds {
+    double volumeChange, minAlpha, maxAlpha;
+};
+TwoPhaseBounds twoPhaseBounds(const std::filesystem::path& outputDir);
+
 /// tests/verification/data: the published reference data, copied into the
 /// repository with each file's source header.
 std::filesystem::path referenceDataDir();
