@@ -1,1 +1,2 @@
-numels_add_verification_test(NAME twoPhaseVerification SOURCES StillWaterTest.cpp DamBreakTest.cpp)
+numels_add_verification_test(NAME twoPhaseVerification SOURCES StillWaterTest.cpp DamBreakTest.cpp SloshingTest.cpp)
+numels_add_verification_test(NAME twoPhaseLongVerification SOURCES SloshingLongTest.cpp LABELS long)
