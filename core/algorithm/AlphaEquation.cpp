@@ -32,13 +32,13 @@ std::unique_ptr<fvm::FaceInterpolation> makeAlphaScheme(const mesh::PolyMesh& me
                vof.validNamesLine() + "\n  " + convection.validNamesLine());
 }
 
-ParamSpec AlphaEquation::parameters() {
+ParamSpec AlphaEquation::parameters(int weightUpdates) {
     ParamSpec s;
     s.optional("tolerance", ParamType::number, 1e-6, "",
                "implicit iterations stop when sum|residual| / sum(V/dt) falls below this")
         .optional("maxIterations", ParamType::integer, 50, "", "implicit iterations per step at most")
         .optional("sweeps", ParamType::integer, 2, "", "symmetric Gauss-Seidel sweeps per iteration")
-        .optional("weightUpdates", ParamType::integer, 50, "",
+        .optional("weightUpdates", ParamType::integer, weightUpdates, "",
                   "iterations that re-evaluate the scheme's weights; later ones keep them fixed");
     return s;
 }

@@ -33,7 +33,8 @@ public:
     /// `settings` is the validated solvers.alpha section (parameters()).
     AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<fvm::FaceInterpolation> scheme, double theta,
                   const Dict& settings);
-    static ParamSpec parameters();
+    /// `weightUpdates` is the default of the key of that name.
+    static ParamSpec parameters(int weightUpdates = 50);
 
     /// The explicit half with the flux and boundary values of t^n: call before
     /// the boundary conditions move to t + dt.

@@ -24,6 +24,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
+// The default of solvers.alpha.weightUpdates for two phases (see the constructor).
+constexpr int alphaWeightUpdates = 10;
+
 // Cells of the interface for its Courant number, as interFoam's alphaCourantNo.
 bool inInterface(double alpha) { return alpha > 0.01 && alpha < 0.99; }
 
@@ -104,7 +107,13 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     const Dict solvers = c.section("solvers").validated(solverParameters(), "solvers");
     auto solverU = registry::Registry<linear::LinearSolver>::instance().create({"U"}, solvers.sub("U"));
     auto solverP = registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, solvers.sub("p_rgh"));
-    const Dict alphaSettings = solvers.sub("alpha").validated(AlphaEquation::parameters(), "solvers.alpha");
+    // alpha's weights frozen after 10 iterations: updated to the end, the
+    // iterations stall on the scheme's switches (at the limit of 50 in a third
+    // of the steps of cases/damBreakObstacle, 28 a step); frozen after 10, 9.8
+    // a step and 30 % less time in all. Frozen after 4 is faster still but
+    // leaves alpha 1e-4 out of [0, 1] on the dam break.
+    const Dict alphaSettings =
+        solvers.sub("alpha").validated(AlphaEquation::parameters(alphaWeightUpdates), "solvers.alpha");
     outer_ = OuterCorrectors::fromSolvers(solvers);
     const int nNonOrth = solvers.get<int>("nNonOrthogonalCorrectors");
     pRefCell_ = solvers.get<int>("pRefCell");
