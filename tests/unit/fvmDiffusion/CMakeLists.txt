@@ -3,7 +3,7 @@
 # verified by manufactured solutions on orthogonal, skewed and distorted meshes.
 numels_add_unit_test(NAME unit_fvm_diffusion
   SOURCES DiffusionMeshes.cpp DiffusionTestSupport.cpp GradientSchemeTest.cpp LaplacianTest.cpp
-    BoundaryCoefficientTest.cpp ZeroGradientTest.cpp
+    BoundaryCoefficientTest.cpp ZeroGradientTest.cpp FaceReconstructionTest.cpp
   LIBRARIES numels_gradient_objects numels_mesh_objects numels_boundary_objects)
 # DartMesh.hpp: the non-convex test cells of the mesh tests.
 target_include_directories(unit_fvm_diffusion PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/mesh)
