@@ -292,22 +292,17 @@ void TwoPhaseFlow::stateRestored(double t) {
 double TwoPhaseFlow::courant(double deltaT) { return fvm::maxCourant(mesh_, flux_, deltaT, work_); }
 
 double TwoPhaseFlow::interfaceCourant(double deltaT) {
-    const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
-    std::fill(work_.begin(), work_.end(), 0.0);
-    for (Index f = 0; f < mesh_.nFaces(); ++f) {
-        work_[own[f]] += std::abs(flux_[f]);
-        if (f < mesh_.nInternalFaces()) work_[nei[f]] += std::abs(flux_[f]);
-    }
+    fvm::cellCourant(mesh_, flux_, deltaT, work_);
     double co = 0;
     for (Index c = 0; c < mesh_.nCells(); ++c)
-        if (inInterface(alpha_[c])) co = std::max(co, 0.5 * work_[c] * deltaT / mesh_.geometry().V[c]);
+        if (inInterface(alpha_[c])) co = std::max(co, work_[c]);
     return co;
 }
 
 void TwoPhaseFlow::beginStep(double t, double deltaT) {
-    // Old-time halves with the flux, properties and boundary values of t^n.
-    updateProperties();
+    // Old-time halves with the flux, properties and boundary values of t^n
+    // (rho, mu and the face gravity are alpha^n's already: transport, the
+    // constructor and stateRestored update them).
     updateMassFlux(deltaT);
     momentum_->beginStep(massFlux_, muFace_, deltaT);
     alphaEquation_->beginStep(flux_, deltaT);

@@ -17,17 +17,20 @@ void netOutflow(const mesh::PolyMesh& mesh, std::span<const double> flux, std::s
     }
 }
 
-double maxCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> work) {
+void cellCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> courant) {
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
-    std::fill(work.begin(), work.begin() + mesh.nCells(), 0.0);
+    std::fill(courant.begin(), courant.begin() + mesh.nCells(), 0.0);
     for (Index f = 0; f < mesh.nFaces(); ++f) {
-        work[own[f]] += std::abs(flux[f]);
-        if (f < mesh.nInternalFaces()) work[nei[f]] += std::abs(flux[f]);
+        courant[own[f]] += std::abs(flux[f]);
+        if (f < mesh.nInternalFaces()) courant[nei[f]] += std::abs(flux[f]);
     }
-    double co = 0;
-    for (Index c = 0; c < mesh.nCells(); ++c) co = std::max(co, 0.5 * work[c] * deltaT / mesh.geometry().V[c]);
-    return co;
+    for (Index c = 0; c < mesh.nCells(); ++c) courant[c] *= 0.5 * deltaT / mesh.geometry().V[c];
+}
+
+double maxCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> work) {
+    cellCourant(mesh, flux, deltaT, work);
+    return *std::max_element(work.begin(), work.begin() + mesh.nCells());
 }
 
 }  // namespace numels::fvm

@@ -17,6 +17,9 @@ NUMELS_API void netOutflow(const mesh::PolyMesh& mesh, std::span<const double> f
 
 /// OpenFOAM's Courant number, max over cells of 0.5 sum|F| dt / V; `work`
 /// holds nCells values.
+/// The Courant number of every cell, 0.5 sum_f |F_f| dt / V, into `courant` (nCells).
+NUMELS_API void cellCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT,
+                            std::span<double> courant);
 NUMELS_API double maxCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT,
                              std::span<double> work);
 

@@ -8,6 +8,7 @@
 // The face sums are exact for these integrands (linear, or bilinear on the
 // rectangular faces), so the loads match to round-off.
 #include "FieldTestSupport.hpp"
+#include "FunctionTestSupport.hpp"
 
 #include "InputError.hpp"
 #include "algorithm/FunctionObject.hpp"
@@ -83,17 +84,9 @@ struct ForceBox : testing::Test {
         return fvm::patchLoads(*mesh, patches, p, pRef, U, mu, centre);
     }
     std::unique_ptr<algorithm::FunctionObject> make(const std::string& json) {
-        return registry::Registry<algorithm::FunctionObject>::instance().create({*mesh, store, dir, std::nullopt},
-                                                                                 Dict::parse(json, "case.json"));
+        return test::makeFunction(*mesh, store, dir, json);
     }
-    std::string errorOf(const std::string& json) {
-        try {
-            make(json);
-        } catch (const InputError& e) {
-            return e.what();
-        }
-        return "";
-    }
+    std::string errorOf(const std::string& json) { return test::functionError(*mesh, store, dir, json); }
     /// The header and the one row a forces object writes at t = 0.5.
     std::pair<std::string, std::vector<double>> rowOf(const std::string& json) {
         auto forces = make(json);

@@ -1,4 +1,5 @@
 #include "FieldTestSupport.hpp"
+#include "FunctionTestSupport.hpp"
 
 #include "InputError.hpp"
 #include "algorithm/FunctionObject.hpp"
@@ -35,17 +36,9 @@ struct FunctionFixture : testing::Test {
     }
     void TearDown() override { fs::remove_all(dir); }
     std::unique_ptr<algorithm::FunctionObject> make(const std::string& json) {
-        return registry::Registry<algorithm::FunctionObject>::instance().create({*mesh, store, dir},
-                                                                                 Dict::parse(json, "case.json"));
+        return test::makeFunction(*mesh, store, dir, json);
     }
-    std::string errorOf(const std::string& json) {
-        try {
-            make(json);
-        } catch (const InputError& e) {
-            return e.what();
-        }
-        return "";
-    }
+    std::string errorOf(const std::string& json) { return test::functionError(*mesh, store, dir, json); }
 };
 
 TEST_F(FunctionFixture, LocatorFindsTheContainingCell) {

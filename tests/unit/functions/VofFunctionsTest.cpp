@@ -1,6 +1,7 @@
 // The function objects of a volume-fraction run: phaseVolume,
 // interfaceFront and interfaceHeight, on fields set by exact regions.
 #include "FieldTestSupport.hpp"
+#include "FunctionTestSupport.hpp"
 #include "MeshTestSupport.hpp"
 
 #include "InputError.hpp"
@@ -42,17 +43,9 @@ struct VofFunctions : testing::Test {
         alpha->correctBoundary();
     }
     std::unique_ptr<algorithm::FunctionObject> make(const std::string& json, std::optional<double> resumeAfter = {}) {
-        return registry::Registry<algorithm::FunctionObject>::instance().create({*mesh, store, dir, resumeAfter},
-                                                                                 Dict::parse(json, "case.json"));
+        return test::makeFunction(*mesh, store, dir, json, resumeAfter);
     }
-    std::string errorOf(const std::string& json) {
-        try {
-            make(json);
-        } catch (const InputError& e) {
-            return e.what();
-        }
-        return "";
-    }
+    std::string errorOf(const std::string& json) { return test::functionError(*mesh, store, dir, json); }
     /// The rows of output/history/<name>.csv after its header, as numbers.
     std::vector<std::vector<double>> rows(const std::string& name, std::string* header = nullptr) const {
         std::ifstream in(dir / "history" / (name + ".csv"));
