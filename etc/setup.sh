@@ -10,6 +10,7 @@ build=${1:-$here/build}
 packages=(cmake ninja-build g++ git
           libeigen3-dev libsuitesparse-dev nlohmann-json3-dev libboost-dev
           libgtest-dev libgmock-dev
+          libopenmpi-dev openmpi-bin libmetis-dev
           python3 python3-vtk9 python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do

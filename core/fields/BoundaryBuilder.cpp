@@ -60,7 +60,9 @@ void checkBoundarySection(const Dict& boundary, const mesh::PolyMesh& mesh, cons
     // Every missing condition at once, not one per run.
     std::vector<std::string> missing;
     for (const auto& patch : mesh.patches()) {
-        if (patch.type == mesh::PatchType::empty || patch.type == mesh::PatchType::symmetry) continue;
+        if (patch.type == mesh::PatchType::empty || patch.type == mesh::PatchType::symmetry ||
+            patch.type == mesh::PatchType::halo)
+            continue;
         const bool joined = std::any_of(mesh.cyclic().pairs.begin(), mesh.cyclic().pairs.end(), [&](const auto& pair) {
             return patch.name == pair.first || patch.name == pair.second;
         });
@@ -83,6 +85,12 @@ template <class T> void buildBoundary(CellField<T>& field, const Dict& boundary,
     for (Index p = 0; p < static_cast<Index>(mesh.patches().size()); ++p) {
         const auto& patch = mesh.patches()[p];
         const PatchContext context{mesh, p, field.name(), store};
+        if (patch.type == mesh::PatchType::halo) {
+            // No owned cell sees these faces (parallel/MeshPartition.hpp).
+            field.setBoundary(p, Reg::instance().create(
+                                     context, Dict::fromJson("zeroGradient", boundary.file(), boundary.path(patch.name))));
+            continue;
+        }
         const std::optional<Dict> given = conditionFor(boundary, patch.name, field.name());
         if (patch.type == mesh::PatchType::empty || patch.type == mesh::PatchType::symmetry) {
             const std::string implied = mesh::toString(patch.type);

@@ -10,6 +10,7 @@ std::string toString(PatchType type) {
     case PatchType::wall: return "wall";
     case PatchType::empty: return "empty";
     case PatchType::symmetry: return "symmetry";
+    case PatchType::halo: return "halo";
     }
     return "patch";
 }

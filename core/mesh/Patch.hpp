@@ -9,8 +9,10 @@
 namespace numels::mesh {
 
 /// Geometric patch types. `empty` (the front and back of a 2-D case) and
-/// `symmetry` set the condition of every field on them.
-enum class PatchType { patch, wall, empty, symmetry };
+/// `symmetry` set the condition of every field on them; `halo` is the outer
+/// side of a distributed run's ghost cells (parallel/MeshPartition.hpp), made
+/// by numels, never by a user: zero gradient for every field.
+enum class PatchType { patch, wall, empty, symmetry, halo };
 
 NUMELS_API std::string toString(PatchType type);
 /// Parse "patch", "wall", "empty", "symmetry" (OpenFOAM's "symmetryPlane" too);

@@ -1,9 +1,11 @@
 #include "mesh/PolyMesh.hpp"
 
 #include "InputError.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace numels::mesh {
 
@@ -21,6 +23,17 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, CompactList faces, std::vector<Inde
         for (Index f = patches_[i].start; f < patches_[i].start + patches_[i].size; ++f)
             if (f >= nInternalFaces() && f < nFaces()) boundaryPatch_[f - nInternalFaces()] = static_cast<Index>(i);
     geometry_.compute(points_, faces_, owner_, neighbour_, nCells_, cyclic_.faces, cyclic_.shift);
+}
+
+void PolyMesh::setPartition(std::shared_ptr<const parallel::MeshPartition> partition) {
+    if (partition && static_cast<Index>(partition->globalCell.size()) != nCells_)
+        throw std::invalid_argument("PolyMesh::setPartition: " + std::to_string(partition->globalCell.size()) +
+                                    " global cell ids for " + std::to_string(nCells_) + " cells");
+    partition_ = std::move(partition);
+}
+
+const parallel::Communicator& PolyMesh::communicator() const {
+    return partition_ && partition_->communicator ? *partition_->communicator : parallel::serial();
 }
 
 Index PolyMesh::cyclicIndex(Index face) const {

@@ -14,6 +14,9 @@
 #include "mesh/CyclicFaces.hpp"
 #include "mesh/MeshGeometry.hpp"
 #include "mesh/Patch.hpp"
+#include "parallel/MeshPartition.hpp"
+
+#include <memory>
 
 #include <string>
 #include <vector>
@@ -61,6 +64,16 @@ public:
     /// A 2-D mesh: one cell thick with `empty` patches front and back.
     bool isTwoDimensional() const;
 
+    /// A distributed run's local mesh: its cells, ghosts and neighbours
+    /// (parallel/LocalMesh.hpp). nullptr for a whole mesh.
+    const parallel::MeshPartition* partition() const { return partition_.get(); }
+    void setPartition(std::shared_ptr<const parallel::MeshPartition> partition);
+    /// Cells this process owns and solves for: the first nOwnedCells(), the
+    /// rest are ghosts (all of them without a partition).
+    Index nOwnedCells() const { return partition_ ? partition_->nOwnedCells : nCells_; }
+    /// The communicator every reduction over this mesh goes through.
+    const parallel::Communicator& communicator() const;
+
 private:
     void checkTopology() const;
     void buildCellFaces();
@@ -75,6 +88,7 @@ private:
     CyclicFaces cyclic_;
     std::vector<Index> boundaryPatch_;  ///< patch of each boundary face
     MeshGeometry geometry_;
+    std::shared_ptr<const parallel::MeshPartition> partition_;
 };
 
 }  // namespace numels::mesh

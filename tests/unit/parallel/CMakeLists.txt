@@ -1,0 +1,20 @@
+# Distributed runs (core/parallel, plugins/decomposition, plugins/communicator):
+# local meshes of every rank built in one process, and the communicator and
+# halo exchange under mpirun on 1, 2 and 4 ranks (oversubscribed).
+numels_add_unit_test(NAME test_parallel
+  SOURCES LocalMeshTest.cpp
+  LIBRARIES numels_mesh_objects numels_decomposition_objects)
+
+add_executable(test_parallel_mpi MpiCommunicatorTest.cpp)
+target_link_libraries(test_parallel_mpi PRIVATE numels_core GTest::gtest GTest::gtest_main numels_mesh_objects
+                                                numels_decomposition_objects numels_communicator_objects)
+target_compile_options(test_parallel_mpi PRIVATE ${NUMELS_WARNINGS})
+set_target_properties(test_parallel_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+find_program(NUMELS_MPIEXEC NAMES mpiexec mpirun)
+foreach(ranks 1 2 4)
+  add_test(NAME parallel.mpi.ranks${ranks}
+           COMMAND ${NUMELS_MPIEXEC} --oversubscribe -np ${ranks} $<TARGET_FILE:test_parallel_mpi>)
+  # Open MPI refuses root unless told; CI runs as root in a container.
+  set_tests_properties(parallel.mpi.ranks${ranks} PROPERTIES LABELS "unit;quick;mpi" TIMEOUT 120
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endforeach()
