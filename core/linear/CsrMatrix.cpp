@@ -2,6 +2,7 @@
 
 #include "fvm/LduSystem.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -26,6 +27,14 @@ CsrMatrix::CsrMatrix(const mesh::PolyMesh& mesh) { build(mesh); }
 void CsrMatrix::build(const mesh::PolyMesh& mesh) {
     const std::span<const Index> owner(mesh.owner().data(), static_cast<std::size_t>(mesh.nInternalFaces()));
     build(mesh.nCells(), owner, mesh.neighbour());
+    mesh_ = &mesh;
+    nOwnedRows_ = mesh.nOwnedCells();
+}
+
+const parallel::MeshPartition* CsrMatrix::partition() const { return mesh_ ? mesh_->partition() : nullptr; }
+
+const parallel::Communicator& CsrMatrix::communicator() const {
+    return mesh_ ? mesh_->communicator() : parallel::serial();
 }
 
 void CsrMatrix::build(Index nCells, std::span<const Index> owner, std::span<const Index> neighbour) {
@@ -59,6 +68,8 @@ void CsrMatrix::build(Index nCells, std::span<const Index> owner, std::span<cons
     }
 
     nRows_ = nCells;
+    nOwnedRows_ = nCells;
+    mesh_ = nullptr;
     rowStart_.assign(static_cast<std::size_t>(nCells) + 1, 0);
     columns_.clear();
     columns_.reserve(candidate.size());
@@ -122,7 +133,7 @@ void CsrMatrix::checkSizes(std::span<const double> x, std::span<const double> y)
 
 void CsrMatrix::multiply(std::span<const double> x, std::span<double> y) const {
     checkSizes(x, y);
-    for (Index r = 0; r < nRows_; ++r) {
+    for (Index r = 0; r < nOwnedRows_; ++r) {
         double sum = 0.0;
         for (Index k = rowStart_[r]; k < rowStart_[r + 1]; ++k) sum += values_[k] * x[columns_[k]];
         y[r] = sum;
@@ -132,7 +143,7 @@ void CsrMatrix::multiply(std::span<const double> x, std::span<double> y) const {
 void CsrMatrix::residual(std::span<const double> b, std::span<const double> x, std::span<double> r) const {
     checkSizes(b, x);
     checkSizes(x, r);
-    for (Index i = 0; i < nRows_; ++i) {
+    for (Index i = 0; i < nOwnedRows_; ++i) {
         double sum = b[i];
         for (Index k = rowStart_[i]; k < rowStart_[i + 1]; ++k) sum -= values_[k] * x[columns_[k]];
         r[i] = sum;
@@ -142,15 +153,17 @@ void CsrMatrix::residual(std::span<const double> b, std::span<const double> x, s
 double CsrMatrix::normFactor(std::span<const double> b, std::span<const double> x, std::span<const double> Ax) const {
     checkSizes(b, x);
     checkSizes(x, Ax);
-    const double xRef = nRows_ > 0 ? std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(nRows_) : 0.0;
+    const auto& comm = communicator();
+    const double cells = comm.sum(static_cast<double>(nOwnedRows_));
+    const double xRef = cells > 0 ? comm.sum(std::accumulate(x.begin(), x.begin() + nOwnedRows_, 0.0)) / cells : 0.0;
     double sum = 0.0;
-    for (Index r = 0; r < nRows_; ++r) {
+    for (Index r = 0; r < nOwnedRows_; ++r) {
         double rowSum = 0.0;
         for (Index k = rowStart_[r]; k < rowStart_[r + 1]; ++k) rowSum += values_[k];
         const double AxRef = rowSum * xRef;
         sum += std::abs(Ax[r] - AxRef) + std::abs(b[r] - AxRef);
     }
-    return sum + 1e-20;  // OpenFOAM's solverPerformance::small_
+    return comm.sum(sum) + 1e-20;  // OpenFOAM's solverPerformance::small_
 }
 
 bool CsrMatrix::symmetric(double relTol) const {

@@ -13,6 +13,12 @@
 // solvers know when a symbolic analysis or a factorisation can be reused;
 // both come from one process-wide counter and never repeat.
 //
+// On a distributed run's local mesh (parallel/MeshPartition.hpp) the rows of
+// the owned cells come first and are the equation; the ghost rows are left
+// as assembled and not used: multiply(), residual() and normFactor() work on
+// the owned rows, with columns of ghosts read from x (current after a halo
+// exchange), and normFactor() sums over every rank.
+//
 //   linear::CsrMatrix A(mesh);      // once
 //   A.fill(pEqn);                   // every time step
 //   solver->solve(A, pEqn.source, p);
@@ -29,6 +35,10 @@ struct LduSystem;
 namespace numels::mesh {
 class PolyMesh;
 }
+namespace numels::parallel {
+class Communicator;
+struct MeshPartition;
+}
 
 namespace numels::linear {
 
@@ -40,8 +50,9 @@ public:
 
     /// (Re)build the pattern from a mesh; a new patternId().
     void build(const mesh::PolyMesh& mesh);
-    /// (Re)build from internal-face addressing (owner[f] != neighbour[f]);
-    /// throws std::invalid_argument on an out-of-range or self-connected face.
+    /// (Re)build from internal-face addressing (owner[f] != neighbour[f]), all
+    /// rows owned; throws std::invalid_argument on an out-of-range or
+    /// self-connected face.
     void build(Index nCells, std::span<const Index> owner, std::span<const Index> neighbour);
 
     /// Copy the coefficients of an LDU equation (sizes must match the pattern:
@@ -49,6 +60,13 @@ public:
     void fill(const fvm::LduSystem& eq);
 
     Index nRows() const { return nRows_; }
+    /// Rows of the cells this process owns (nRows() without a partition).
+    Index nOwnedRows() const { return nOwnedRows_; }
+    /// The mesh of build(mesh) (nullptr after the face-list build), its
+    /// partition (nullptr for a whole mesh) and its communicator.
+    const mesh::PolyMesh* mesh() const { return mesh_; }
+    const parallel::MeshPartition* partition() const;
+    const parallel::Communicator& communicator() const;
     Index nNonZeros() const { return static_cast<Index>(columns_.size()); }
     Index nFaces() const { return static_cast<Index>(upperSlot_.size()); }
 
@@ -68,13 +86,14 @@ public:
     /// Changes whenever the values may have changed.
     std::uint64_t valuesId() const { return valuesId_; }
 
-    /// y = A x.
+    /// y = A x on the owned rows.
     void multiply(std::span<const double> x, std::span<double> y) const;
-    /// r = b - A x.
+    /// r = b - A x on the owned rows.
     void residual(std::span<const double> b, std::span<const double> x, std::span<double> r) const;
     /// OpenFOAM's residual normalisation (lduMatrix::normFactor):
     ///   sum_c (|Ax_c - (A xRef)_c| + |b_c - (A xRef)_c|) + 1e-20,
-    /// with xRef the uniform field of the average of x; Ax is A x.
+    /// with xRef the uniform field of the average of x; Ax is A x. Sums and
+    /// the average over the owned cells of every rank.
     double normFactor(std::span<const double> b, std::span<const double> x, std::span<const double> Ax) const;
     /// Upper and lower coefficients of every face equal to a relative
     /// tolerance (structural symmetry holds by construction).
@@ -84,6 +103,8 @@ private:
     void checkSizes(std::span<const double> x, std::span<const double> y) const;
 
     Index nRows_ = 0;
+    Index nOwnedRows_ = 0;
+    const mesh::PolyMesh* mesh_ = nullptr;
     std::vector<Index> rowStart_{0};
     std::vector<Index> columns_;
     std::vector<double> previous_;  ///< the values of the fill before, to tell whether they changed

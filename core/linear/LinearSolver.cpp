@@ -20,6 +20,9 @@ void LinearSolver::checkSizes(const CsrMatrix& A, std::span<const double> b, std
         throw std::invalid_argument("linear solver for equation " + equation_ + ": b and x have " +
                                     std::to_string(b.size()) + " and " + std::to_string(x.size()) +
                                     " values for a matrix of " + std::to_string(A.nRows()) + " rows");
+    if (A.nOwnedRows() != A.nRows() && !distributed())
+        throw RunError("linear solver for equation " + equation_ +
+                       " does not run distributed yet; in a run on several ranks use pcg");
 }
 
 void LinearSolver::fail(std::string_view solver, const std::string& what) const {

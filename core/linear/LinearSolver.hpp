@@ -51,9 +51,13 @@ public:
     virtual SolveStats solve(const CsrMatrix& A, std::span<const double> b, std::span<double> x) = 0;
 
     const std::string& equation() const { return equation_; }
+    /// Whether solve() works on a distributed run's matrix (its owned rows,
+    /// with halo exchanges and sums over the ranks).
+    virtual bool distributed() const { return false; }
 
 protected:
-    /// Throws std::invalid_argument unless b and x have A's size.
+    /// Throws std::invalid_argument unless b and x have A's size, and
+    /// RunError for a distributed matrix if the solver is not distributed().
     void checkSizes(const CsrMatrix& A, std::span<const double> b, std::span<const double> x) const;
     /// A RunError "linear solver <solver> for equation <equation>: <what>".
     [[noreturn]] void fail(std::string_view solver, const std::string& what) const;

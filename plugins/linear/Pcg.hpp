@@ -4,11 +4,18 @@
 // NBS 49, 1952; Saad 2003, Algorithm 9.1; the loop of OpenFOAM's PCG.C, so
 // iteration counts and residuals compare). A semidefinite matrix (closed
 // domain) is fine when b is consistent. A negative curvature p.Ap < 0 (an
-// indefinite or non-symmetric matrix) throws RunError.
+// indefinite or non-symmetric matrix) throws RunError. On a distributed run
+// the iteration is over the owned rows of every rank: ghost values of the
+// search direction come by halo exchange before each product, sums through
+// the communicator, and the preconditioner factorises each rank's owned block
+// (block Jacobi, as OpenFOAM's processor-local DIC), so the iteration count
+// grows a little with the ranks; the solution leaves with its ghosts current.
 //   "solvers": {"p": {"type": "pcg", "preconditioner": "DIC", "tolerance": 1e-7, "relTol": 0.01}}
 #include "Preconditioner.hpp"
 #include "linear/IterationControl.hpp"
 #include "linear/LinearSolver.hpp"
+#include "linear/OwnedBlock.hpp"
+#include "parallel/HaloExchange.hpp"
 
 #include <memory>
 #include <vector>
@@ -20,12 +27,16 @@ public:
     Pcg(const LinearSolverContext& context, const Dict& dict);
     static ParamSpec parameters();
     SolveStats solve(const CsrMatrix& A, std::span<const double> b, std::span<double> x) override;
+    bool distributed() const override { return true; }
 
 private:
     IterationControl control_;
     std::string preconditionerName_;
     std::unique_ptr<Preconditioner> preconditioner_;
     std::vector<double> r_, w_, p_;  ///< residual, preconditioned residual / A p, search direction
+    OwnedBlock block_;
+    std::unique_ptr<parallel::HaloExchange> halo_;
+    std::uint64_t haloPattern_ = 0;  ///< the pattern halo_ was made for
 };
 
 }  // namespace numels::linear
