@@ -24,23 +24,28 @@ void BiCgStab::resize(std::size_t n) {
 
 SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::span<double> x) {
     checkSizes(A, b, x);
-    const std::size_t n = b.size();
-    resize(n);
+    resize(b.size());
+    rows_.prepare(A);
+    const std::size_t m = rows_.size();  // the rows solved here: all of them but on a distributed run
+    const parallel::Communicator& comm = rows_.communicator();
+    const auto owned = [this](std::vector<double>& v) { return rows_.owned(std::span<double>(v)); };
 
     SolveStats stats;
+    rows_.exchange(x);
     A.multiply(x, y_);
     const double normFactor = A.normFactor(b, x, y_);
-    for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - y_[i];
-    stats.initialResidual = sumMag(r_) / normFactor;
+    for (std::size_t i = 0; i < m; ++i) r_[i] = b[i] - y_[i];
+    stats.initialResidual = rows_.sumMag(r_) / normFactor;
     stats.finalResidual = stats.initialResidual;
     checkFinite("bicgstab", stats.initialResidual);
     if (!control_.carryOn(0, stats.initialResidual, stats.finalResidual)) {
         stats.converged = control_.converged(stats.initialResidual, stats.finalResidual);
         return stats;
     }
-    if (const Index row = preconditioner_->update(A); row >= 0)
-        fail("bicgstab", "zero or non-finite pivot in row " + std::to_string(row) + " of the " +
-                             preconditionerName_ + " preconditioner");
+    const Index row = preconditioner_->update(block_.of(A));
+    if (comm.any(row >= 0))
+        fail("bicgstab", "zero or non-finite pivot in row " + std::to_string(static_cast<long>(comm.max(1.0 * row))) +
+                             " of the " + preconditionerName_ + " preconditioner");
 
     const auto breakdown = [this, &stats](const char* what) {
         fail("bicgstab", std::string(what) + " = 0 at iteration " + std::to_string(stats.iterations + 1) +
@@ -50,43 +55,46 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
     double rho = 0.0, alpha = 0.0, omega = 0.0;
     do {
         const double rhoOld = rho;
-        rho = dot(r0_, r_);
+        rho = rows_.dot(r0_, r_);
         if (rho == 0.0) breakdown("r0.r");
         if (stats.iterations == 0) {
             p_ = r_;
         } else {
             if (omega == 0.0) breakdown("omega");
             const double beta = (rho / rhoOld) * (alpha / omega);
-            for (std::size_t i = 0; i < n; ++i) p_[i] = r_[i] + beta * (p_[i] - omega * Ay_[i]);
+            for (std::size_t i = 0; i < m; ++i) p_[i] = r_[i] + beta * (p_[i] - omega * Ay_[i]);
         }
-        preconditioner_->apply(p_, y_);
+        preconditioner_->apply(owned(p_), owned(y_));
+        rows_.exchange(y_);
         A.multiply(y_, Ay_);
-        const double r0Ay = dot(r0_, Ay_);
+        const double r0Ay = rows_.dot(r0_, Ay_);
         if (r0Ay == 0.0) breakdown("r0.Ay");
         alpha = rho / r0Ay;
-        for (std::size_t i = 0; i < n; ++i) s_[i] = r_[i] - alpha * Ay_[i];
-        stats.finalResidual = sumMag(s_) / normFactor;
+        for (std::size_t i = 0; i < m; ++i) s_[i] = r_[i] - alpha * Ay_[i];
+        stats.finalResidual = rows_.sumMag(s_) / normFactor;
         checkFinite("bicgstab", stats.finalResidual);
         // Half-step convergence: x + alpha y already solves it.
         if (control_.converged(stats.initialResidual, stats.finalResidual) &&
             stats.iterations + 1 >= control_.minIter()) {
-            for (std::size_t i = 0; i < n; ++i) x[i] += alpha * y_[i];
+            for (std::size_t i = 0; i < m; ++i) x[i] += alpha * y_[i];
             ++stats.iterations;
             break;
         }
-        preconditioner_->apply(s_, z_);
+        preconditioner_->apply(owned(s_), owned(z_));
+        rows_.exchange(z_);
         A.multiply(z_, t_);
-        const double tt = dot(t_, t_);
+        const double tt = rows_.dot(t_, t_);
         // t = 0 with s != 0 would need A z = 0 for z = M^-1 s != 0: singular.
         if (tt == 0.0) breakdown("t.t");
-        omega = dot(t_, s_) / tt;
-        for (std::size_t i = 0; i < n; ++i) {
+        omega = rows_.dot(t_, s_) / tt;
+        for (std::size_t i = 0; i < m; ++i) {
             x[i] += alpha * y_[i] + omega * z_[i];
             r_[i] = s_[i] - omega * t_[i];
         }
-        stats.finalResidual = sumMag(r_) / normFactor;
+        stats.finalResidual = rows_.sumMag(r_) / normFactor;
         checkFinite("bicgstab", stats.finalResidual);
     } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));
+    rows_.exchange(x);
     stats.converged = control_.converged(stats.initialResidual, stats.finalResidual);
     return stats;
 }

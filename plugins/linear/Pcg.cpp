@@ -1,8 +1,6 @@
 #include "Pcg.hpp"
 
 #include "linear/VectorOps.hpp"
-#include "mesh/PolyMesh.hpp"
-#include "parallel/Communicator.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
@@ -23,48 +21,41 @@ ParamSpec Pcg::parameters() {
 SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<double> x) {
     checkSizes(A, b, x);
     const std::size_t n = b.size();
-    const std::size_t m = static_cast<std::size_t>(A.nOwnedRows());  // the rows solved here
-    const parallel::Communicator& comm = A.communicator();
     r_.resize(n);
     w_.resize(n);
     p_.resize(n);
-    if (A.partition() && haloPattern_ != A.patternId()) {
-        halo_ = std::make_unique<parallel::HaloExchange>(*A.mesh());
-        haloPattern_ = A.patternId();
-    }
-    auto exchange = [this](std::span<double> v) {
-        if (halo_) halo_->update(v);
-    };
-    const auto owned = [m](std::span<const double> v) { return v.first(m); };
+    rows_.prepare(A);
+    const std::size_t m = rows_.size();  // the rows solved here: all of them but on a distributed run
+    const parallel::Communicator& comm = rows_.communicator();
 
     SolveStats stats;
-    exchange(x);
+    rows_.exchange(x);
     A.multiply(x, w_);
     const double normFactor = A.normFactor(b, x, w_);
     for (std::size_t i = 0; i < m; ++i) r_[i] = b[i] - w_[i];
-    stats.initialResidual = comm.sum(sumMag(owned(r_))) / normFactor;
+    stats.initialResidual = rows_.sumMag(r_) / normFactor;
     stats.finalResidual = stats.initialResidual;
     checkFinite("pcg", stats.initialResidual);
 
     if (control_.carryOn(0, stats.initialResidual, stats.finalResidual)) {
         const Index row = preconditioner_->update(block_.of(A));
         if (comm.any(row >= 0))
-            fail("pcg", "zero or non-finite pivot in row " + std::to_string(static_cast<long>(comm.max(static_cast<double>(row)))) +
+            fail("pcg", "zero or non-finite pivot in row " + std::to_string(static_cast<long>(comm.max(1.0 * row))) +
                             " of the " + preconditionerName_ + " preconditioner (is the matrix positive definite?)");
         double wr = 0.0;
         do {
             const double wrOld = wr;
-            preconditioner_->apply(owned(r_), std::span<double>(w_).first(m));
-            wr = comm.sum(dot(owned(w_), owned(r_)));
+            preconditioner_->apply(rows_.owned(std::span<const double>(r_)), rows_.owned(std::span<double>(w_)));
+            wr = rows_.dot(w_, r_);
             if (stats.iterations == 0) {
                 for (std::size_t i = 0; i < m; ++i) p_[i] = w_[i];
             } else {
                 const double beta = wr / wrOld;
                 for (std::size_t i = 0; i < m; ++i) p_[i] = w_[i] + beta * p_[i];
             }
-            exchange(p_);
+            rows_.exchange(p_);
             A.multiply(p_, w_);
-            const double wp = comm.sum(dot(owned(w_), owned(p_)));
+            const double wp = rows_.dot(w_, p_);
             if (!(wp > 0.0)) {
                 checkFinite("pcg", wp);
                 // p = 0 only when M^-1 r = 0: the residual vanished (singular
@@ -79,11 +70,11 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
                 x[i] += alpha * p_[i];
                 r_[i] -= alpha * w_[i];
             }
-            stats.finalResidual = comm.sum(sumMag(owned(r_))) / normFactor;
+            stats.finalResidual = rows_.sumMag(r_) / normFactor;
             checkFinite("pcg", stats.finalResidual);
         } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));
     }
-    exchange(x);
+    rows_.exchange(x);
     stats.converged = control_.converged(stats.initialResidual, stats.finalResidual);
     return stats;
 }

@@ -15,7 +15,7 @@
 #include "linear/IterationControl.hpp"
 #include "linear/LinearSolver.hpp"
 #include "linear/OwnedBlock.hpp"
-#include "parallel/HaloExchange.hpp"
+#include "linear/OwnedRows.hpp"
 
 #include <memory>
 #include <vector>
@@ -34,9 +34,8 @@ private:
     std::string preconditionerName_;
     std::unique_ptr<Preconditioner> preconditioner_;
     std::vector<double> r_, w_, p_;  ///< residual, preconditioned residual / A p, search direction
+    OwnedRows rows_;
     OwnedBlock block_;
-    std::unique_ptr<parallel::HaloExchange> halo_;
-    std::uint64_t haloPattern_ = 0;  ///< the pattern halo_ was made for
 };
 
 }  // namespace numels::linear

@@ -7,6 +7,7 @@
 #include "Help.hpp"
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <ctime>
 #include <iostream>
@@ -41,6 +42,12 @@ int checkCommand(const CaseArguments& args, registry::PluginLoader& loader) {
 }
 
 int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
+    // Several copies of a serial run would write over each other's output.
+    if (parallel::launchedByMpi() && parallel::world().parallel())
+        throw RunError("started on " + std::to_string(parallel::world().size()) +
+                       " MPI ranks, but numels does not run a case distributed yet (the decomposition, local meshes, "
+                       "halo exchange and the pcg and bicgstab solvers are in; the time loop is not wired to them); "
+                       "run on one process");
     const algorithm::Case c(args.casePath, args.overrides, loader);
     const auto mesh = checkedMesh(c, false);
     io::Log log;

@@ -5,7 +5,7 @@ numels_add_unit_test(NAME test_parallel
   SOURCES LocalMeshTest.cpp
   LIBRARIES numels_mesh_objects numels_decomposition_objects)
 
-add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedPcgTest.cpp)
+add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp)
 target_link_libraries(test_parallel_mpi PRIVATE numels_core GTest::gtest GTest::gtest_main numels_mesh_objects
                                                 numels_decomposition_objects numels_communicator_objects
                                                 numels_linear_objects)
@@ -19,3 +19,11 @@ foreach(ranks 1 2 4)
   set_tests_properties(parallel.mpi.ranks${ranks} PROPERTIES LABELS "unit;quick;mpi" TIMEOUT 120
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endforeach()
+
+# Until the time loop runs distributed, a run started on several ranks stops
+# before it writes anything, instead of running copies over one output.
+add_test(NAME parallel.mpi.runOnRanksSaysItIsNotWired
+         COMMAND ${NUMELS_MPIEXEC} --oversubscribe -np 2 $<TARGET_FILE:numels> run ${PROJECT_SOURCE_DIR}/cases/cavity)
+set_tests_properties(parallel.mpi.runOnRanksSaysItIsNotWired PROPERTIES LABELS "errors;quick;mpi" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "started on 2 MPI ranks, but numels does not run a case distributed yet"
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

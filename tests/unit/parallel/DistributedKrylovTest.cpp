@@ -1,7 +1,8 @@
-// pcg on a distributed matrix, run by mpirun on 1, 2 and 4 ranks: a
-// Helmholtz equation (V x - sum |Sf|/|d| (x_N - x_P) = V f) on every rank's
-// local mesh gives the serial solution of the whole mesh to the solver's
-// tolerance, ghosts included; a solver that is not distributed says so.
+// The Krylov solvers on a distributed matrix, run by mpirun on 1, 2 and 4
+// ranks: a Helmholtz equation (V x - sum |Sf|/|d| (x_N - x_P) = V f, with an
+// upwinded convection term for bicgstab) on every rank's local mesh gives the
+// serial solution of the whole mesh to the solver's tolerance, ghosts
+// included; a solver that is not distributed says so.
 #include "PartitionTestSupport.hpp"
 
 #include "InputError.hpp"
@@ -18,7 +19,7 @@
 namespace numels::parallel {
 namespace {
 
-fvm::LduSystem helmholtz(const mesh::PolyMesh& mesh) {
+fvm::LduSystem helmholtz(const mesh::PolyMesh& mesh, bool convection) {
     const auto& g = mesh.geometry();
     fvm::LduSystem eq;
     eq.resize(mesh.nCells(), mesh.nInternalFaces());
@@ -31,12 +32,19 @@ fvm::LduSystem helmholtz(const mesh::PolyMesh& mesh) {
         eq.upper[f] = eq.lower[f] = -a;
         eq.diag[mesh.owner()[f]] += a;
         eq.diag[mesh.neighbour()[f]] += a;
+        if (!convection) continue;
+        // Upwind convection by the flux F = (2, 1, 0).Sf: non-symmetric.
+        const double F = Vec3(2.0, 1.0, 0.0).dot(g.Sf[f]);
+        eq.diag[mesh.owner()[f]] += std::max(F, 0.0);
+        eq.upper[f] += std::min(F, 0.0);
+        eq.diag[mesh.neighbour()[f]] -= std::min(F, 0.0);
+        eq.lower[f] -= std::max(F, 0.0);
     }
     return eq;
 }
 
-std::vector<double> solve(const mesh::PolyMesh& mesh, const std::string& solverJson) {
-    const auto eq = helmholtz(mesh);
+std::vector<double> solve(const mesh::PolyMesh& mesh, const std::string& solverJson, bool convection = false) {
+    const auto eq = helmholtz(mesh, convection);
     linear::CsrMatrix A(mesh);
     A.fill(eq);
     const Dict dict = Dict::parse(solverJson, "case.json");
@@ -58,6 +66,19 @@ TEST(DistributedPcg, GivesTheSerialSolutionOnEveryRank) {
     const auto& globalCell = local->partition()->globalCell;
     for (Index c = 0; c < local->nCells(); ++c)
         EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c << (c < local->nOwnedCells() ? "" : " (ghost)");
+}
+
+TEST(DistributedBiCgStab, GivesTheSerialSolutionOnEveryRank) {
+    const auto& comm = world();
+    const auto mesh = test::periodicBox();
+    const auto serial = solve(*mesh, R"({"type": "bicgstab", "tolerance": 1e-14, "maxIter": 1000})", true);
+    const auto local = localMesh(*mesh, test::decompose(*mesh, "\"metis\"", comm.size()), comm);
+    const auto x = solve(*local, R"({"type": "bicgstab", "tolerance": 1e-12, "maxIter": 1000})", true);
+    double scale = 0.0;
+    for (double v : serial) scale = std::max(scale, std::abs(v));
+    const auto& globalCell = local->partition()->globalCell;
+    for (Index c = 0; c < local->nCells(); ++c)
+        EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c;
 }
 
 TEST(DistributedPcg, ASerialSolverOnADistributedMatrixSaysSo) {
