@@ -104,6 +104,7 @@ std::unique_ptr<PolyMesh> localMesh(const PolyMesh& mesh, std::span<const int> c
     auto partition = std::make_shared<MeshPartition>();
     partition->communicator = comm;
     partition->nGlobalCells = nCells;
+    partition->nGlobalFaces = mesh.nFaces();
     std::vector<Index>& globalCell = partition->globalCell;
     const auto& ownedHere = owned[static_cast<std::size_t>(rank)];
     globalCell = ownedHere;
@@ -160,6 +161,8 @@ std::unique_ptr<PolyMesh> localMesh(const PolyMesh& mesh, std::span<const int> c
             facePoints.push_back(reversed(k >= 0 ? cyclic.neighbourPoints[k] : points));
         owner.push_back(lf.owner);
         if (isInternal) neighbour.push_back(lf.neighbour);
+        partition->globalFace.push_back(isInternal || lf.global >= mesh.nInternalFaces() ? lf.global : -1);
+        partition->faceFlipped.push_back(lf.flip);
     };
     for (const auto& lf : internal) add(lf);
     std::vector<mesh::Patch> patches;

@@ -28,7 +28,10 @@ struct MeshPartition {
     const Communicator* communicator = nullptr;
     Index nOwnedCells = 0;
     Index nGlobalCells = 0;
+    Index nGlobalFaces = 0;
     std::vector<Index> globalCell;  ///< global cell of every local cell
+    std::vector<Index> globalFace;  ///< global face of every local face (-1: a face of the halo patch)
+    std::vector<bool> faceFlipped;  ///< the local face points the other way (its owner is the global neighbour)
     std::vector<HaloNeighbour> neighbours;  ///< by increasing rank
 };
 

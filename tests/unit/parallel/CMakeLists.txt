@@ -5,7 +5,7 @@ numels_add_unit_test(NAME test_parallel
   SOURCES LocalMeshTest.cpp
   LIBRARIES numels_mesh_objects numels_decomposition_objects)
 
-add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp)
+add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp FieldGatherTest.cpp)
 target_link_libraries(test_parallel_mpi PRIVATE numels_core GTest::gtest GTest::gtest_main numels_mesh_objects
                                                 numels_decomposition_objects numels_communicator_objects
                                                 numels_linear_objects)
