@@ -31,7 +31,9 @@ ParamSpec Case::sections() {
         .optional("schemes", ParamType::object, "", "time, convection, gradient schemes")
         .optional("solvers", ParamType::object, "", "linear solvers and iterations")
         .required("time", ParamType::object, "", "endTime, deltaT, adjustTimeStep, maxCourant, writeInterval")
-        .optional("output", ParamType::object, "", "fields, function objects, progress");
+        .optional("output", ParamType::object, "", "fields, function objects, progress")
+        .optional("decomposition", ParamType::any, "",
+                  "how a distributed run splits the mesh: \"metis\" (default) or {\"type\": \"simple\", \"n\": [2, 1, 1]}");
     return s;
 }
 

@@ -22,7 +22,9 @@ constexpr const char* usage =
     "  numels run CASE [--set KEY=VALUE]... [--restart]\n"
     "                                          run a case (VALUE is JSON; KEY like mesh.blocks.0.cells);\n"
     "                                          --restart continues from CASE/checkpoint\n"
-    "  numels check CASE [--set KEY=VALUE]...  read and validate everything, print mesh quality; solve nothing\n"
+    "  numels check CASE [--set KEY=VALUE]... [--ranks N]\n"
+    "                                          read and validate everything, print mesh quality; solve nothing;\n"
+    "                                          --ranks N also shows the decomposition for N ranks\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
     "  numels COMMAND --help                   a command's options and exit status\n"
     "  numels --version                        the version and git revision\n"
@@ -40,6 +42,19 @@ CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std
             a.overrides.push_back(s.substr(6));
         } else if (s == "--restart" && command == "run") {
             a.restart = true;
+        } else if (s == "--ranks" && command == "check") {
+            if (i + 1 >= args.size()) throw InputError("--ranks needs a number of ranks\n" + std::string(usage));
+            const std::string& n = args[++i];
+            std::size_t used = 0;
+            int ranks = 0;
+            try {
+                ranks = std::stoi(n, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != n.size() || ranks < 1)
+                throw InputError("--ranks: expected a whole number of ranks >= 1, found \"" + n + "\"");
+            a.ranks = ranks;
         } else if (s.rfind("--", 0) == 0) {
             throw InputError("unknown option " + s + " for " + command + "\n" + usage);
         } else if (a.casePath.empty()) {

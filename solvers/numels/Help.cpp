@@ -26,11 +26,13 @@ constexpr const char* runHelp =
     "  3  the run stopped (non-finite values, a linear solver that failed): the message says when\n";
 
 constexpr const char* checkHelp =
-    "usage: numels check CASE [--set KEY=VALUE]...\n"
+    "usage: numels check CASE [--set KEY=VALUE]... [--ranks N]\n"
     "Check a case without solving: read CASE/case.json, load its plugins, validate every\n"
     "name and key, build the mesh and print its quality, set up the solver.\n"
     "options:\n"
     "%SET%"
+    "  --ranks N         also decompose the mesh for N ranks (case key decomposition, default\n"
+    "                    metis) and show each rank's cells, ghost cells and neighbours\n"
     "  --help            this text\n"
     "exit status:\n"
     "  0  the case is fine (\"Case OK\")\n"

@@ -8,6 +8,8 @@
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
 #include "parallel/Communicator.hpp"
+#include "parallel/Decomposition.hpp"
+#include "parallel/DecompositionReport.hpp"
 
 #include <ctime>
 #include <iostream>
@@ -34,6 +36,10 @@ std::unique_ptr<mesh::PolyMesh> checkedMesh(const algorithm::Case& c, bool print
 int checkCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     const algorithm::Case c(args.casePath, args.overrides, loader);
     const auto mesh = checkedMesh(c, true);
+    const auto decomposition = parallel::makeDecomposition(c.dict());
+    if (args.ranks > 0)
+        parallel::reportDecomposition(*mesh, *decomposition, parallel::decompositionName(c.dict()), args.ranks,
+                                      std::cout);
     io::Log log;
     log.setQuiet(true);
     const algorithm::TimeLoop loop(c, *mesh, c.dir() / "output", log);

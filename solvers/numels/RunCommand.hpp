@@ -12,6 +12,7 @@ struct CaseArguments {
     std::filesystem::path casePath;
     std::vector<std::string> overrides;
     bool restart = false;  ///< run: continue from CASE/checkpoint
+    int ranks = 0;         ///< check: also report the decomposition for this many ranks (0: no)
     std::string commandLine;  ///< as typed, for the log's header
 };
 

@@ -171,3 +171,16 @@ numels_error_test(prghPressureOnAVector "boundary.walls.U.type: unknown vector b
                   check ${stillWater} "--set=boundary.walls.U={\"type\":\"prghPressure\",\"p\":0}")
 numels_error_test(prghPressureOnTheWrongField "prghPressure sets p_rgh from a pressure; it cannot serve \"alpha\""
                   check ${stillWater} "--set=boundary.walls.alpha={\"type\":\"prghPressure\",\"p\":0}")
+
+# numels check --ranks N: the decomposition report, and its bad input.
+add_test(NAME errors.checkRanksReportsTheDecomposition COMMAND ${expectSuccess}
+         "Decomposition for 3 ranks \\(simple\\):" ${numels} check ${base} --ranks 3 --set decomposition="simple")
+set_tests_properties(errors.checkRanksReportsTheDecomposition PROPERTIES LABELS "errors;quick")
+numels_error_test(checkRanksNotANumber "--ranks: expected a whole number of ranks >= 1, found \"two\""
+                  check ${base} --ranks two)
+numels_error_test(checkRanksMoreThanCells "decomposition: rank [0-9]+ of 100000 owns no cells"
+                  check ${base} --ranks 100000 --set decomposition="simple")
+numels_error_test(misspeltDecomposition "unknown decomposition \"Metis\"; did you mean \"metis\""
+                  check ${base} --set decomposition="Metis")
+numels_error_test(simpleSlabsNotTheRanks "decomposition.n: 2 x 2 x 1 slabs for 3 ranks"
+                  check ${base} --ranks 3 --set decomposition={"type":"simple","n":[2,2,1]})
