@@ -1,5 +1,5 @@
 # Benchmarks: timing, not tests (not in ctest). Build and run:
-#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench && build/tests/alphaTransportBench && ...
+#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench memoryBench && build/tests/alphaTransportBench && ...
 add_executable(alphaTransportBench AlphaTransportBench.cpp)
 target_link_libraries(alphaTransportBench PRIVATE numels_verification_support)
 target_compile_options(alphaTransportBench PRIVATE ${NUMELS_WARNINGS})
@@ -17,3 +17,9 @@ target_link_libraries(damBreakObstacleBench PRIVATE numels_verification_support)
 target_compile_options(damBreakObstacleBench PRIVATE ${NUMELS_WARNINGS})
 set_target_properties(damBreakObstacleBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(damBreakObstacleBench numels_all_plugins)
+
+add_executable(memoryBench MemoryBench.cpp)
+target_link_libraries(memoryBench PRIVATE numels_verification_support)
+target_compile_options(memoryBench PRIVATE ${NUMELS_WARNINGS})
+set_target_properties(memoryBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(memoryBench numels_all_plugins)
