@@ -1,5 +1,5 @@
 # Benchmarks: timing, not tests (not in ctest). Build and run:
-#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench memoryBench && build/tests/alphaTransportBench && ...
+#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench memoryBench scalingBench && build/tests/alphaTransportBench && ...
 add_executable(alphaTransportBench AlphaTransportBench.cpp)
 target_link_libraries(alphaTransportBench PRIVATE numels_verification_support)
 target_compile_options(alphaTransportBench PRIVATE ${NUMELS_WARNINGS})
@@ -23,3 +23,9 @@ target_link_libraries(memoryBench PRIVATE numels_verification_support)
 target_compile_options(memoryBench PRIVATE ${NUMELS_WARNINGS})
 set_target_properties(memoryBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(memoryBench numels_all_plugins)
+
+add_executable(scalingBench ScalingBench.cpp)
+target_link_libraries(scalingBench PRIVATE numels_verification_support)
+target_compile_options(scalingBench PRIVATE ${NUMELS_WARNINGS})
+set_target_properties(scalingBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(scalingBench numels_all_plugins)
