@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace numels::parallel {
@@ -115,6 +116,26 @@ INSTANTIATE_TEST_SUITE_P(Decompositions, LocalMeshOn,
                          ::testing::Combine(::testing::Values(std::string("\"metis\""),
                                                               std::string(R"({"type": "simple"})")),
                                             ::testing::Values(1, 2, 3, 4)));
+
+TEST(LocalMesh, SeventeenBlockDamBreakMeshKeepsItsFaceSumsOnEveryRank) {
+    const Dict caseDict = Dict::readFile(std::filesystem::path(NUMELS_SOURCE_DIR) / "cases" / "damBreak3D" / "case.json");
+    const auto mesh = registry::Registry<mesh::MeshSource>::instance().create({"."}, caseDict.sub("mesh"))->build();
+    std::vector<double> serial(static_cast<std::size_t>(mesh->nCells()));
+    fvm::netOutflow(*mesh, smoothFlux(*mesh), serial);
+    for (const int n : {2, 3, 4}) {
+        const Split s = split(*mesh, "\"metis\"", n);
+        Index owned = 0;
+        for (int r = 0; r < n; ++r) {
+            const auto& local = *s.local[r];
+            owned += local.nOwnedCells();
+            std::vector<double> div(static_cast<std::size_t>(local.nCells()));
+            fvm::netOutflow(local, smoothFlux(local), div);
+            for (Index c = 0; c < local.nOwnedCells(); ++c)
+                ASSERT_NEAR(div[c], serial[local.partition()->globalCell[c]], 1e-13) << n << " ranks, rank " << r;
+        }
+        EXPECT_EQ(owned, mesh->nCells());
+    }
+}
 
 TEST(LocalMesh, CyclicPairAcrossRanksIsAnInternalFaceOnBoth) {
     const auto mesh = periodicBox();
