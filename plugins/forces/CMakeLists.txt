@@ -1,0 +1,3 @@
+# External loads on bodies (family force): thruster, spring, damper, constantForce, constantMoment.
+numels_add_plugin(NAME forces FAMILY force INSTALL_DIRECTORY ${NUMELS_PLUGIN_INSTALL_DIR}
+  SOURCES Thruster.cpp Spring.cpp Damper.cpp ConstantLoad.cpp)
