@@ -8,7 +8,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$here/build}
 
 packages=(cmake ninja-build g++ git
-          libeigen3-dev libsuitesparse-dev nlohmann-json3-dev libboost-dev
+          libeigen3-dev libsuitesparse-dev libhypre-dev nlohmann-json3-dev libboost-dev
           libgtest-dev libgmock-dev
           python3 python3-vtk9 python3-numpy python3-matplotlib)
 missing=()

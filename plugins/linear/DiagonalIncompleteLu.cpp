@@ -29,7 +29,7 @@ Index DiagonalIncompleteLu::factorise(const CsrMatrix& A) {
     return -1;
 }
 
-void DiagonalIncompleteLu::apply(std::span<const double> r, std::span<double> z) const {
+void DiagonalIncompleteLu::apply(std::span<const double> r, std::span<double> z) {
     const auto start = matrix().rowStart();
     const auto col = matrix().columns();
     const auto a = matrix().values();

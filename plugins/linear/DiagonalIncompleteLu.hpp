@@ -14,7 +14,7 @@ namespace numels::linear {
 
 class DiagonalIncompleteLu : public Preconditioner {
 public:
-    void apply(std::span<const double> r, std::span<double> z) const override;
+    void apply(std::span<const double> r, std::span<double> z) override;
 
 protected:
     Index factorise(const CsrMatrix& A) override;

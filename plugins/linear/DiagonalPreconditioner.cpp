@@ -16,7 +16,7 @@ Index DiagonalPreconditioner::factorise(const CsrMatrix& A) {
     return -1;
 }
 
-void DiagonalPreconditioner::apply(std::span<const double> r, std::span<double> z) const {
+void DiagonalPreconditioner::apply(std::span<const double> r, std::span<double> z) {
     for (std::size_t i = 0; i < rD_.size(); ++i) z[i] = rD_[i] * r[i];
 }
 

@@ -10,7 +10,7 @@ namespace numels::linear {
 
 class DiagonalPreconditioner : public Preconditioner {
 public:
-    void apply(std::span<const double> r, std::span<double> z) const override;
+    void apply(std::span<const double> r, std::span<double> z) override;
 
 protected:
     Index factorise(const CsrMatrix& A) override;

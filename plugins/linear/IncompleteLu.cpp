@@ -32,7 +32,7 @@ Index IncompleteLu::factorise(const CsrMatrix& A) {
     return -1;
 }
 
-void IncompleteLu::apply(std::span<const double> r, std::span<double> z) const {
+void IncompleteLu::apply(std::span<const double> r, std::span<double> z) {
     const auto start = matrix().rowStart();
     const auto col = matrix().columns();
     const auto diag = matrix().diagSlot();

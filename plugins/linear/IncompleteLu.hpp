@@ -13,7 +13,7 @@ namespace numels::linear {
 
 class IncompleteLu : public Preconditioner {
 public:
-    void apply(std::span<const double> r, std::span<double> z) const override;
+    void apply(std::span<const double> r, std::span<double> z) override;
 
 protected:
     Index factorise(const CsrMatrix& A) override;

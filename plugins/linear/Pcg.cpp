@@ -1,20 +1,41 @@
 #include "Pcg.hpp"
 
+#include "AmgPreconditioner.hpp"
+#include "InputError.hpp"
 #include "linear/VectorOps.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace numels::linear {
 
+namespace {
+
+std::unique_ptr<Preconditioner> makePreconditioner(const std::string& name, const Dict& dict) {
+    const Dict amg = dict.sub("amg");
+    if (name == "AMG")
+        return std::make_unique<AmgPreconditioner>(
+            AmgSettings(amg.validated(AmgSettings::parameters(), "AMG preconditioner")));
+    if (!amg.json().empty())
+        dict.fail("BoomerAMG settings are only read with \"preconditioner\": \"AMG\" (the preconditioner is \"" +
+                      name + "\")",
+                  "amg");
+    return Preconditioner::make(name);
+}
+
+}  // namespace
+
 Pcg::Pcg(const LinearSolverContext& context, const Dict& dict)
     : LinearSolver(context), control_(dict), preconditionerName_(dict.get<std::string>("preconditioner")),
-      preconditioner_(Preconditioner::make(preconditionerName_)) {}
+      preconditioner_(makePreconditioner(preconditionerName_, dict)) {}
 
 ParamSpec Pcg::parameters() {
     ParamSpec spec = IterationControl::parameters();
-    spec.choice("preconditioner", {"DIC", "diagonal"}, "DIC",
-                "DIC: diagonal incomplete Cholesky (OpenFOAM's); diagonal: Jacobi");
+    spec.choice("preconditioner", {"DIC", "diagonal", "AMG"}, "DIC",
+                "DIC: diagonal incomplete Cholesky (OpenFOAM's); diagonal: Jacobi; AMG: one hypre BoomerAMG V-cycle")
+        .optional("amg", ParamType::object, nlohmann::json::object(), "",
+                  "BoomerAMG keys for preconditioner AMG (those of `numels list linearSolver amg` but the tolerances)");
     return spec;
 }
 
@@ -33,40 +54,51 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
     stats.finalResidual = stats.initialResidual;
     checkFinite("pcg", stats.initialResidual);
 
-    if (control_.carryOn(0, stats.initialResidual, stats.finalResidual)) {
-        if (const Index row = preconditioner_->update(A); row >= 0)
-            fail("pcg", "zero or non-finite pivot in row " + std::to_string(row) + " of the " + preconditionerName_ +
-                            " preconditioner (is the matrix positive definite?)");
-        double wr = 0.0;
-        do {
-            const double wrOld = wr;
-            preconditioner_->apply(r_, w_);
-            wr = dot(w_, r_);
-            if (stats.iterations == 0) {
-                for (std::size_t i = 0; i < n; ++i) p_[i] = w_[i];
-            } else {
-                const double beta = wr / wrOld;
-                for (std::size_t i = 0; i < n; ++i) p_[i] = w_[i] + beta * p_[i];
+    try {
+        if (control_.carryOn(0, stats.initialResidual, stats.finalResidual)) {
+            if (const Index row = preconditioner_->update(A); row >= 0) {
+                if (preconditionerName_ == "AMG")
+                    fail("pcg", "the diagonal of row " + std::to_string(row) +
+                                    " is not positive: BoomerAMG (the AMG preconditioner) needs a positive diagonal (is the "
+                                    "matrix positive definite?)");
+                fail("pcg", "zero or non-finite pivot in row " + std::to_string(row) + " of the " + preconditionerName_ +
+                                " preconditioner (is the matrix positive definite?)");
             }
-            A.multiply(p_, w_);
-            const double wp = dot(w_, p_);
-            if (!(wp > 0.0)) {
-                checkFinite("pcg", wp);
-                // p = 0 only when M^-1 r = 0: the residual vanished (singular
-                // but solved, as OpenFOAM's checkSingularity).
-                if (wp == 0.0 && wr == 0.0) break;
-                fail("pcg", "p.Ap = " + std::to_string(wp) + " <= 0 at iteration " +
-                                std::to_string(stats.iterations + 1) +
-                                ": the matrix is not positive definite (use bicgstab for a non-symmetric one)");
-            }
-            const double alpha = wr / wp;
-            for (std::size_t i = 0; i < n; ++i) {
-                x[i] += alpha * p_[i];
-                r_[i] -= alpha * w_[i];
-            }
-            stats.finalResidual = sumMag(r_) / normFactor;
-            checkFinite("pcg", stats.finalResidual);
-        } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));
+            double wr = 0.0;
+            do {
+                const double wrOld = wr;
+                preconditioner_->apply(r_, w_);
+                wr = dot(w_, r_);
+                if (stats.iterations == 0) {
+                    for (std::size_t i = 0; i < n; ++i) p_[i] = w_[i];
+                } else {
+                    const double beta = wr / wrOld;
+                    for (std::size_t i = 0; i < n; ++i) p_[i] = w_[i] + beta * p_[i];
+                }
+                A.multiply(p_, w_);
+                const double wp = dot(w_, p_);
+                if (!(wp > 0.0)) {
+                    checkFinite("pcg", wp);
+                    // p = 0 only when M^-1 r = 0: the residual vanished (singular
+                    // but solved, as OpenFOAM's checkSingularity).
+                    if (wp == 0.0 && wr == 0.0) break;
+                    fail("pcg", "p.Ap = " + std::to_string(wp) + " <= 0 at iteration " +
+                                    std::to_string(stats.iterations + 1) +
+                                    ": the matrix is not positive definite (use bicgstab for a non-symmetric one)");
+                }
+                const double alpha = wr / wp;
+                for (std::size_t i = 0; i < n; ++i) {
+                    x[i] += alpha * p_[i];
+                    r_[i] -= alpha * w_[i];
+                }
+                stats.finalResidual = sumMag(r_) / normFactor;
+                checkFinite("pcg", stats.finalResidual);
+            } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));
+        }
+    } catch (const RunError&) {
+        throw;
+    } catch (const std::runtime_error& e) {  // hypre's set-up or cycle (AMG)
+        fail("pcg", std::string(e.what()) + " (the " + preconditionerName_ + " preconditioner)");
     }
     stats.converged = control_.converged(stats.initialResidual, stats.finalResidual);
     return stats;

@@ -5,7 +5,11 @@
 // iteration counts and residuals compare). A semidefinite matrix (closed
 // domain) is fine when b is consistent. A negative curvature p.Ap < 0 (an
 // indefinite or non-symmetric matrix) throws RunError.
+// "AMG" is one hypre BoomerAMG V-cycle (AmgPreconditioner.hpp) whose keys go
+// in the "amg" object; it keeps the iteration count nearly independent of
+// the mesh size where DIC's doubles with each refinement.
 //   "solvers": {"p": {"type": "pcg", "preconditioner": "DIC", "tolerance": 1e-7, "relTol": 0.01}}
+//   "solvers": {"p_rgh": {"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-7, "amg": {"strongThreshold": 0.5}}}
 #include "Preconditioner.hpp"
 #include "linear/IterationControl.hpp"
 #include "linear/LinearSolver.hpp"
@@ -20,6 +24,8 @@ public:
     Pcg(const LinearSolverContext& context, const Dict& dict);
     static ParamSpec parameters();
     SolveStats solve(const CsrMatrix& A, std::span<const double> b, std::span<double> x) override;
+    /// The preconditioner (for tests: AMG's set-up counters).
+    const Preconditioner& preconditioner() const { return *preconditioner_; }
 
 private:
     IterationControl control_;

@@ -1,5 +1,7 @@
 #pragma once
 // A preconditioner M ~ A of the Krylov solvers (pcg, bicgstab): z = M^-1 r.
+// diagonal, DIC/DILU, ILU0 (Preconditioner::make), and for pcg AMG (one
+// BoomerAMG V-cycle, AmgPreconditioner.hpp).
 // Not a registry family: a solver picks one by the name in its
 // "preconditioner" key (a ParamSpec choice, so a misspelling gets "did you
 // mean"). update() refactorises only when A's pattern or values changed and
@@ -21,8 +23,9 @@ public:
     /// Returns the first row with a zero or non-finite pivot (the solver
     /// throws RunError naming its equation), or -1.
     Index update(const CsrMatrix& A);
-    /// z = M^-1 r (r and z distinct).
-    virtual void apply(std::span<const double> r, std::span<double> z) const = 0;
+    /// z = M^-1 r (r and z distinct). Not const: AMG's cycle works in hypre's
+    /// own vectors.
+    virtual void apply(std::span<const double> r, std::span<double> z) = 0;
 
     /// "diagonal", "DIC", "DILU", "ILU0"; anything else throws std::invalid_argument
     /// (the solver's ParamSpec has already checked the name).

@@ -35,10 +35,13 @@ TEST(LinearSolverAllocation, SecondSolveWithNewValuesAllocatesNothing) {
     const std::vector<nlohmann::json> settings{
         {{"type", "pcg"}, {"preconditioner", "DIC"}},      {{"type", "pcg"}, {"preconditioner", "diagonal"}},
         {{"type", "bicgstab"}, {"preconditioner", "ILU0"}}, {{"type", "bicgstab"}, {"preconditioner", "DILU"}},
-        {{"type", "bicgstab"}, {"preconditioner", "diagonal"}}};
+        {{"type", "bicgstab"}, {"preconditioner", "diagonal"}},
+        // hypre allocates its hierarchy with malloc in each set-up; numels'
+        // side of amg allocates nothing once the hypre matrix exists.
+        {{"type", "amg"}},                                 {{"type", "pcg"}, {"preconditioner", "AMG"}}};
     for (const auto& s : settings) {
         SCOPED_TRACE(s.dump());
-        const bool symmetric = s["type"] == "pcg";
+        const bool symmetric = s["type"] != "bicgstab";
         fvm::LduSystem& e = symmetric ? pEq : eq;
         linear::CsrMatrix& M = symmetric ? P : A;
         M.fill(e);
