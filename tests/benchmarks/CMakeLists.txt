@@ -1,5 +1,5 @@
 # Benchmarks: timing, not tests (not in ctest). Build and run:
-#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench && build/tests/alphaTransportBench && ...
+#   ninja -C build alphaTransportBench cavityBench damBreakObstacleBench pressureSolveBench && build/tests/alphaTransportBench && ...
 add_executable(alphaTransportBench AlphaTransportBench.cpp)
 target_link_libraries(alphaTransportBench PRIVATE numels_verification_support)
 target_compile_options(alphaTransportBench PRIVATE ${NUMELS_WARNINGS})
@@ -17,3 +17,11 @@ target_link_libraries(damBreakObstacleBench PRIVATE numels_verification_support)
 target_compile_options(damBreakObstacleBench PRIVATE ${NUMELS_WARNINGS})
 set_target_properties(damBreakObstacleBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(damBreakObstacleBench numels_all_plugins)
+
+# The two-phase pressure matrix of the linear-solver unit tests, at benchmark sizes.
+add_executable(pressureSolveBench PressureSolveBench.cpp ${PROJECT_SOURCE_DIR}/tests/unit/linear/TwoPhasePressure.cpp)
+target_link_libraries(pressureSolveBench PRIVATE numels_verification_support)
+target_include_directories(pressureSolveBench PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/linear)
+target_compile_options(pressureSolveBench PRIVATE ${NUMELS_WARNINGS})
+set_target_properties(pressureSolveBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(pressureSolveBench numels_all_plugins)
