@@ -224,7 +224,7 @@ struct BoomerAmg::State {
     }
 };
 
-BoomerAmg::BoomerAmg(const AmgSettings& settings) : settings_(settings), state_(std::make_unique<State>(settings)) {}
+BoomerAmg::BoomerAmg(const AmgSettings& settings) : settings_(settings) {}
 
 BoomerAmg::~BoomerAmg() = default;
 
@@ -235,6 +235,9 @@ Index BoomerAmg::setup(const CsrMatrix& A) {
     for (Index c = 0; c < A.nRows(); ++c)
         if (!(a[diag[c]] > 0.0) || !std::isfinite(a[diag[c]])) return c;
 
+    // hypre (and MPI) start at the first set-up, not at construction: `numels
+    // check` builds the solvers and should not start MPI.
+    if (!state_) state_ = std::make_unique<State>(settings_);
     State& s = *state_;
     setupPattern_ = setupValues_ = 0;  // until the set-up succeeds
     if (A.patternId() != builtPattern_) {

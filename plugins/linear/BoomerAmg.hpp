@@ -60,7 +60,7 @@ public:
     /// Throws std::runtime_error when hypre reports an error.
     Index setup(const CsrMatrix& A);
 
-    /// Start an iteration: b and the initial guess x into hypre.
+    /// Start an iteration (after a setup()): b and the initial guess x into hypre.
     void start(std::span<const double> b, std::span<const double> x);
     /// One cycle on the iterate (x <- x + B (b - A x)); the iterate into x.
     void cycle(std::span<double> x);
@@ -75,7 +75,7 @@ public:
     double strongThreshold() const { return threshold_; }
 
 private:
-    struct State;  // hypre's objects
+    struct State;  // hypre's objects, made at the first set-up
     AmgSettings settings_;
     std::unique_ptr<State> state_;
     std::uint64_t builtPattern_ = 0;

@@ -77,6 +77,13 @@ numels_error_test(misspeltPressureSolver "unknown linearSolver \"chlomod\"; did 
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set solvers.p.type=chlomod)
 numels_error_test(misspeltPreconditioner "did you mean \"DIC\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=solvers.p={\"type\":\"pcg\",\"preconditioner\":\"dic\"}")
+numels_error_test(amgSettingOutOfRange "solvers.p.strongThreshold: expected 0 < strongThreshold < 1, found 1.5"
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=solvers.p={\"type\":\"amg\",\"strongThreshold\":1.5}")
+numels_error_test(misspeltAmgPreconditionerKey "solvers.p.amg: unknown key \"smoothr\" .*did you mean \"smoother\""
+                  check ${PROJECT_SOURCE_DIR}/cases/cavity
+                  "--set=solvers.p={\"type\":\"pcg\",\"preconditioner\":\"AMG\",\"amg\":{\"smoothr\":\"l1Jacobi\"}}")
+add_test(NAME errors.listAmgParameters COMMAND ${expectSuccess} "strongThreshold +number +\\(optional\\)" ${numels} list linearSolver amg)
+set_tests_properties(errors.listAmgParameters PROPERTIES LABELS "errors;quick")
 numels_error_test(misspeltCorrection "unknown choice \"overrelaxed\"; did you mean \"overRelaxed\""
                   check ${PROJECT_SOURCE_DIR}/cases/cavity --set schemes.nonOrthogonalCorrection=overrelaxed)
 numels_error_test(functionNameTakenByTheRun "the name \"alpha\" is taken by the run's own output"
