@@ -59,7 +59,8 @@ AmgSettings::AmgSettings(const Dict& dict)
       interpType(interpTypeOf(dict.get<std::string>("interpolation"))),
       interpMaxElements(dict.get<int>("pMaxElements")), sweeps(dict.get<int>("sweeps")),
       maxLevels(dict.get<int>("maxLevels")), aggressiveLevels(dict.get<int>("aggressiveLevels")),
-      cycleType(dict.get<std::string>("cycle") == "W" ? 2 : 1) {
+      cycleType(dict.get<std::string>("cycle") == "W" ? 2 : 1),
+      coarsestElimination(dict.get<std::string>("coarsest") == "GaussianElimination") {
     std::tie(relaxDown, relaxUp) = relaxTypesOf(dict.get<std::string>("smoother"));
     if (interpMaxElements < 0)
         dict.fail("expected pMaxElements >= 0 (0: no truncation), found " + std::to_string(interpMaxElements),
@@ -105,9 +106,13 @@ void AmgSettings::addParameters(ParamSpec& spec) {
                   "a_ij is a strong connection when -a_ij >= this times max -a_ik; absent: 0.25 for a 2-D stencil "
                   "(< 4.5 neighbours a row on average), 0.5 for a 3-D one (hypre's advice)")
         .optional("maxLevels", ParamType::integer, 25, "", "at most this many levels, the finest included")
-        .optional("aggressiveLevels", ParamType::integer, 0, "",
-                  "levels of aggressive coarsening from the finest (a cheaper hierarchy, more cycles)")
-        .choice("cycle", {"V", "W"}, "V", "multigrid cycle");
+        .optional("aggressiveLevels", ParamType::integer, 1, "",
+                  "levels of aggressive coarsening from the finest (hypre's default 0; 1 halves the set-up and the "
+                  "cost of a two-phase p_rgh solve for 25 % more cycles)")
+        .choice("cycle", {"V", "W"}, "V", "multigrid cycle")
+        .choice("coarsest", {"symmetricGaussSeidel", "GaussianElimination"}, "symmetricGaussSeidel",
+                "the coarsest level (at most 9 points): two l1 symmetric Gauss-Seidel sweeps (also for a closed "
+                "domain's singular matrix) or hypre's Gaussian elimination");
 }
 
 struct BoomerAmg::State {
@@ -136,7 +141,16 @@ struct BoomerAmg::State {
         HYPRE_BoomerAMGSetPMaxElmts(solver, s.interpMaxElements);
         HYPRE_BoomerAMGSetCycleRelaxType(solver, s.relaxDown, 1);
         HYPRE_BoomerAMGSetCycleRelaxType(solver, s.relaxUp, 2);
-        HYPRE_BoomerAMGSetCycleRelaxType(solver, 9, 3);  // Gaussian elimination on the coarsest level
+        if (s.coarsestElimination) {
+            HYPRE_BoomerAMGSetCycleRelaxType(solver, 9, 3);
+        } else {
+            // The coarsest grid has at most 9 points: two symmetric sweeps
+            // converge it as well as an exact solve here, and stay finite on
+            // a closed domain's singular coarse matrix, where elimination
+            // divides by a round-off pivot and breaks pcg's CG.
+            HYPRE_BoomerAMGSetCycleRelaxType(solver, 8, 3);
+            HYPRE_BoomerAMGSetCycleNumSweeps(solver, 2, 3);
+        }
         HYPRE_BoomerAMGSetCycleNumSweeps(solver, s.sweeps, 1);
         HYPRE_BoomerAMGSetCycleNumSweeps(solver, s.sweeps, 2);
         HYPRE_BoomerAMGSetMaxLevels(solver, s.maxLevels);

@@ -4,7 +4,7 @@
 // algebraic multigrid, coarse grids chosen from the matrix's strong
 // connections (|a_ij| >= strongThreshold max_k |a_ik|), interpolation from
 // the matrix, Galerkin coarse operators P^T A P, smoothing on every level
-// and Gaussian elimination on the coarsest. Used by the `amg` solver (V-cycles
+// and on the coarsest (at most 9 points) two symmetric sweeps. Used by the `amg` solver (V-cycles
 // as the iteration) and by pcg's `AMG` preconditioner (one V-cycle as M^-1);
 // both take the keys of AmgSettings::parameters():
 //   {"type": "amg", "coarsening": "HMIS", "smoother": "l1GaussSeidel", "tolerance": 1e-7}
@@ -45,6 +45,7 @@ struct AmgSettings {
     int maxLevels;
     int aggressiveLevels;
     int cycleType;  ///< 1 V, 2 W
+    bool coarsestElimination;  ///< Gaussian elimination on the coarsest level, else two smoother sweeps
 };
 
 class BoomerAmg {

@@ -5,8 +5,8 @@
 // mpirun needed) unless the program already has (a distributed run), then
 // calls HYPRE_Init; at exit it calls HYPRE_Finalize, and MPI_Finalize only if
 // it was the one to start MPI. A singleton start is told to stay isolated
-// (no orted daemon) and to use the ob1 transport layer, which takes it from
-// about 0.45 s to 0.09 s of a run's time. Only this plugin links MPI: the core and the
+// (no orted daemon) and to use the ob1 layer over the self transport only,
+// which takes it from about 0.45 s to 0.09 s of a run's time. Only this plugin links MPI: the core and the
 // `numels` program do not, and a run that picks no AMG never starts MPI.
 //
 // The communicator every hypre object is created on is chosen here and only

@@ -4,7 +4,8 @@
 // the divergence of a swirling face flux as the right-hand side
 // (tests/unit/linear/TwoPhasePressure.hpp), solved from zero to a normalised
 // residual of 1e-7 (cases/damBreak3D's p_rgh tolerance) by amg, pcg with the
-// AMG preconditioner, pcg with DIC, and cholmod.
+// AMG preconditioner (numels' defaults, and hypre's default of no aggressive
+// coarsening), pcg with DIC, and cholmod.
 //
 // For each solver, the solves of a run's steps:
 //   first    the solver's first solve (hypre matrix or CHOLMOD analysis, set-up, solve)
@@ -15,7 +16,9 @@
 // set-up = new - same; iterations and final residual the largest of the three. µs are per cell per solve; memory is the heap the
 // solver holds after its first solve (glibc mallinfo2: hypre's and CHOLMOD's
 // allocations included), in bytes per cell.
-//   build/tests/pressureSolveBench [N,N,...] [CHOLMOD_MAX_CELLS]     default 37,74,100 and 500000
+//   build/tests/pressureSolveBench [N,N,...] [CHOLMOD_MAX_CELLS] [SOLVERS]     default 37,74,100 and 500000
+// SOLVERS, a JSON object {"label": {solver settings}, ...}, replaces the four,
+// e.g. '{"PMIS": {"type": "amg", "coarsening": "PMIS", "tolerance": 1e-7}}'.
 #include "CaseRunner.hpp"
 #include "TwoPhasePressure.hpp"
 
@@ -79,15 +82,19 @@ int main(int argc, char** argv) {
         timedSolve(*registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, d), A, eq.source);
     }
 
-    const std::vector<std::pair<std::string, nlohmann::json>> solvers{
+    std::vector<std::pair<std::string, nlohmann::json>> solvers{
         {"amg", {{"type", "amg"}, {"tolerance", 1e-7}}},
         {"pcg+AMG", {{"type", "pcg"}, {"preconditioner", "AMG"}, {"tolerance", 1e-7}}},
-        {"pcg+AMG, PMIS, 1 aggressive",
-         {{"type", "pcg"}, {"preconditioner", "AMG"}, {"tolerance", 1e-7},
-          {"amg", {{"coarsening", "PMIS"}, {"aggressiveLevels", 1}}}}},
+        {"pcg+AMG, no aggressive coarsening",
+         {{"type", "pcg"}, {"preconditioner", "AMG"}, {"tolerance", 1e-7}, {"amg", {{"aggressiveLevels", 0}}}}},
         {"pcg+DIC", {{"type", "pcg"}, {"preconditioner", "DIC"}, {"tolerance", 1e-7}, {"maxIter", 5000}}},
         {"cholmod", {{"type", "cholmod"}}}};
 
+    if (argc > 3) {
+        solvers.clear();
+        const nlohmann::json given = nlohmann::json::parse(argv[3]);
+        for (const auto& [label, settings] : given.items()) solvers.emplace_back(label, settings);
+    }
     std::printf("two-phase p_rgh, 1 m cube, water below z = 0.55 + 0.1 x (rho 1000 / 1.205), to 1e-7 from zero\n\n");
     std::printf("| cells | solver | iterations | first [us/cell] | new values: set-up + solve [us/cell] | set-up | "
                 "solve | memory [bytes/cell] | final residual |\n|---|---|---|---|---|---|---|---|---|\n");

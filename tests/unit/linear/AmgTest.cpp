@@ -74,7 +74,7 @@ TEST(Amg, ReachesTheToleranceOnA3DPoissonEquationWithCholmodsSolution) {
         EXPECT_LT(stats.finalResidual, 1e-10);
         EXPECT_GT(stats.initialResidual, 0.1);
         EXPECT_LT(testing::relativeError(x, p.reference), 1e-8);
-        EXPECT_LE(stats.iterations, settings["type"] == "amg" ? 20 : 13);  // measured: 14 amg, 9 pcg+AMG
+        EXPECT_LE(stats.iterations, settings["type"] == "amg" ? 40 : 18);  // measured: 29 amg, 13 pcg+AMG
         RecordProperty("iterations_" + settings["type"].get<std::string>(), stats.iterations);
     }
 }
@@ -90,14 +90,14 @@ TEST(Amg, TwoPhasePressureAtDensityRatio830ReachesTheTolerance) {
         EXPECT_LT(stats.finalResidual, 1e-10);
         // 1e-10 in OpenFOAM's normalised residual is about 1e-8 in the solution here.
         EXPECT_LT(testing::relativeError(x, p.reference), 1e-7);
-        EXPECT_LE(stats.iterations, settings["type"] == "amg" ? 35 : 18);  // measured: 25 amg, 12 pcg+AMG
+        EXPECT_LE(stats.iterations, settings["type"] == "amg" ? 65 : 25);  // measured: 48 amg, 18 pcg+AMG
         RecordProperty("iterations_" + settings["type"].get<std::string>(), stats.iterations);
     }
 }
 
 TEST(Amg, IterationsNearlyIndependentOfTheMeshWhereDicsGrow) {
-    // Two-phase pressure on 16^3 and 32^3 cells, to 1e-8. Measured: amg 16 ->
-    // 20 cycles, pcg+AMG 9 -> 11, pcg+DIC 44 -> 87 iterations.
+    // Two-phase pressure on 16^3 and 32^3 cells, to 1e-8. Measured: amg 33 ->
+    // 39 cycles, pcg+AMG 14 -> 15, pcg+DIC 44 -> 87 iterations.
     const Problem coarse = twoPhase(16);
     const Problem fine = twoPhase(32);
     auto iterations = [&](const nlohmann::json& settings) {
@@ -196,9 +196,10 @@ TEST(Amg, EverySmootherAndCoarseningConverges) {
         }
     }
     for (const nlohmann::json& extra :
-         {nlohmann::json{{"aggressiveLevels", 1}}, nlohmann::json{{"cycle", "W"}}, nlohmann::json{{"sweeps", 2}},
+         {nlohmann::json{{"aggressiveLevels", 2}}, nlohmann::json{{"cycle", "W"}}, nlohmann::json{{"sweeps", 2}},
           nlohmann::json{{"interpolation", "classical"}, {"coarsening", "Falgout"}},
-          nlohmann::json{{"interpolation", "extended"}, {"pMaxElements", 0}}, nlohmann::json{{"maxLevels", 2}}}) {
+          nlohmann::json{{"interpolation", "extended"}, {"pMaxElements", 0}}, nlohmann::json{{"maxLevels", 2}},
+          nlohmann::json{{"aggressiveLevels", 0}, {"coarsest", "GaussianElimination"}}}) {
         SCOPED_TRACE(extra.dump());
         nlohmann::json settings = {{"type", "amg"}, {"tolerance", 1e-9}, {"maxIter", 200}};
         settings.update(extra);
@@ -295,6 +296,7 @@ TEST(Amg, BadSettingsAreInputErrorsNamingTheKey) {
     EXPECT_THAT(amg("coarsening", "hmis"), HasSubstr("did you mean \"HMIS\""));
     EXPECT_THAT(amg("smoother", "GaussSeidel"), HasSubstr("solvers.p.smoother"));
     EXPECT_THAT(amg("cycle", "F"), HasSubstr("solvers.p.cycle"));
+    EXPECT_THAT(amg("coarsest", "LU"), HasSubstr("solvers.p.coarsest"));
     EXPECT_THAT(amg("sweep", 2), HasSubstr("did you mean \"sweeps\""));
     EXPECT_THAT(amg("relTol", 2.0), HasSubstr("relTol"));
 
