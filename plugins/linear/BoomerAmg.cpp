@@ -6,6 +6,8 @@
 #include <HYPRE_parcsr_ls.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -49,7 +51,7 @@ void check(HYPRE_Int code, const char* call) {
     char text[1024] = {};
     HYPRE_DescribeError(code, text);
     HYPRE_ClearAllErrors();  // hypre's error flag is global and sticky
-    throw std::runtime_error(std::string("hypre's ") + call + " failed:" + text);
+    throw std::runtime_error(std::string("hypre's ") + call + " failed: " + text);
 }
 
 }  // namespace
@@ -188,6 +190,10 @@ struct BoomerAmg::State {
     /// A new hypre matrix with A's pattern and values, and the vectors.
     void build(const CsrMatrix& M) {
         destroyMatrix();
+        // Debian's hypre has 32-bit indices (no HYPRE_BIGINT).
+        if (static_cast<std::int64_t>(M.nNonZeros()) > std::numeric_limits<HYPRE_Int>::max())
+            throw std::runtime_error("the matrix has " + std::to_string(M.nNonZeros()) +
+                                     " non-zeros, more than this hypre's 32-bit indices hold");
         n = static_cast<HYPRE_Int>(M.nRows());
         const auto start = M.rowStart();
         ncols.resize(static_cast<std::size_t>(n));

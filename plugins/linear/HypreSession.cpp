@@ -25,10 +25,10 @@ public:
             if (!launchedByMpi()) {
                 // An OpenMPI singleton that only ever talks to itself: without
                 // these it starts an orted daemon and probes the network
-                // transports, 0.40 s at start and 0.05 s at exit on the
-                // development machine; with them 0.07 s and 0.02 s. The self
-                // transport alone also keeps it off /dev/shm and the network
-                // (a container's small /dev/shm draws warnings). A value the
+                // transports, 0.32-0.40 s at start and 0.05 s at exit on the
+                // development machine; with them 0.03 s and 0.003 s. The self
+                // transport alone keeps it off /dev/shm and the network (a
+                // container's small /dev/shm draws warnings). A value the
                 // user set is kept; other MPIs ignore the names.
                 setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
                 setenv("OMPI_MCA_pml", "ob1", 0);

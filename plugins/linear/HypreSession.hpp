@@ -6,8 +6,9 @@
 // calls HYPRE_Init; at exit it calls HYPRE_Finalize, and MPI_Finalize only if
 // it was the one to start MPI. A singleton start is told to stay isolated
 // (no orted daemon) and to use the ob1 layer over the self transport only,
-// which takes it from about 0.45 s to 0.09 s of a run's time. Only this plugin links MPI: the core and the
-// `numels` program do not, and a run that picks no AMG never starts MPI.
+// which takes it from about 0.4 s to 0.03 s of a run's time. Only this
+// plugin links MPI: the core and the `numels` program do not, and a run that
+// picks no AMG never starts MPI.
 //
 // The communicator every hypre object is created on is chosen here and only
 // here: MPI_COMM_SELF, each process solving its own whole matrix. A
