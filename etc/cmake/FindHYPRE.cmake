@@ -26,8 +26,9 @@ endif()
 
 set(mpi_ok TRUE)
 if(HYPRE_HAVE_MPI)
-  # The CXX component (numels is a C++ project) without the deprecated MPI C++
-  # bindings: the C library, found through mpicxx.
+  # The CXX component (numels is a C++ project; FindMPI's C component needs
+  # the C language enabled), found through mpicxx; MPI_CXX_SKIP_MPICXX keeps
+  # the deprecated MPI C++ bindings out of mpi.h.
   set(MPI_CXX_SKIP_MPICXX ON)
   find_package(MPI QUIET COMPONENTS CXX)
   if(NOT MPI_CXX_FOUND)
