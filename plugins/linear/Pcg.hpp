@@ -10,7 +10,11 @@
 // the communicator, and the preconditioner factorises each rank's owned block
 // (block Jacobi, as OpenFOAM's processor-local DIC), so the iteration count
 // grows a little with the ranks; the solution leaves with its ghosts current.
+// "AMG" is one hypre BoomerAMG V-cycle (AmgPreconditioner.hpp) whose keys go
+// in the "amg" object; it keeps the iteration count nearly independent of
+// the mesh size where DIC's doubles with each refinement.
 //   "solvers": {"p": {"type": "pcg", "preconditioner": "DIC", "tolerance": 1e-7, "relTol": 0.01}}
+//   "solvers": {"p_rgh": {"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-7, "amg": {"strongThreshold": 0.5}}}
 #include "Preconditioner.hpp"
 #include "linear/IterationControl.hpp"
 #include "linear/LinearSolver.hpp"
@@ -28,6 +32,8 @@ public:
     static ParamSpec parameters();
     SolveStats solve(const CsrMatrix& A, std::span<const double> b, std::span<double> x) override;
     bool distributed() const override { return true; }
+    /// The preconditioner (for tests: AMG's set-up counters).
+    const Preconditioner& preconditioner() const { return *preconditioner_; }
 
 private:
     IterationControl control_;

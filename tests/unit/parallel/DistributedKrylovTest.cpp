@@ -68,6 +68,18 @@ TEST(DistributedPcg, GivesTheSerialSolutionOnEveryRank) {
         EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c << (c < local->nOwnedCells() ? "" : " (ghost)");
 }
 
+TEST(DistributedPcg, AmgOnEachRanksBlockGivesTheSerialSolution) {
+    const auto& comm = world();
+    const auto mesh = test::periodicBox();
+    const auto serial = solve(*mesh, R"({"type": "pcg", "tolerance": 1e-14, "maxIter": 1000})");
+    const auto local = localMesh(*mesh, test::decompose(*mesh, "\"metis\"", comm.size()), comm);
+    const auto x = solve(*local, R"({"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-12, "maxIter": 1000})");
+    double scale = 0.0;
+    for (double v : serial) scale = std::max(scale, std::abs(v));
+    const auto& globalCell = local->partition()->globalCell;
+    for (Index c = 0; c < local->nCells(); ++c) EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c;
+}
+
 TEST(DistributedBiCgStab, GivesTheSerialSolutionOnEveryRank) {
     const auto& comm = world();
     const auto mesh = test::periodicBox();
