@@ -28,6 +28,8 @@ set(NUMELS_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/numels/plugins)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Threads of the cell and face loops (numels run --threads N): GCC's libgomp.
+find_package(OpenMP 4.5 REQUIRED COMPONENTS CXX)
 
 set(NUMELS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 

@@ -4,7 +4,9 @@ add_library(numels_core SHARED ${NUMELS_CORE_SOURCES})
 add_library(numels::core ALIAS numels_core)
 target_include_directories(numels_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/numels>)
-target_link_libraries(numels_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
+# OpenMP is public: the threaded loops (parallel/Threads.hpp) are inline in headers plugins include.
+target_link_libraries(numels_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+                                  PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(numels_core PRIVATE ${NUMELS_WARNINGS})
 target_compile_definitions(numels_core PRIVATE NUMELS_PLUGIN_SUBDIR="${CMAKE_INSTALL_LIBDIR}/numels/plugins")
 if(NUMELS_INDEX64)

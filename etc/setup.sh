@@ -7,6 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$here/build}
 
+# g++ brings OpenMP (libgomp) for numels run --threads N; nothing else to install for it.
 packages=(cmake ninja-build g++ git
           libeigen3-dev libsuitesparse-dev nlohmann-json3-dev libboost-dev
           libgtest-dev libgmock-dev

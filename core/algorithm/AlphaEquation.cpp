@@ -7,6 +7,7 @@
 #include "fvm/GaussGradient.hpp"
 #include "fvm/VofScheme.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/ThreadReduce.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -72,8 +73,9 @@ void AlphaEquation::faceWeights(std::span<const double> phi, std::span<const dou
     const auto t0 = Clock::now();
     // Boundary values for the gradient: the inflow value where flow enters, the cell value elsewhere.
     const Index nInternal = mesh_.nInternalFaces();
-    for (Index f = nInternal; f < mesh_.nFaces(); ++f)
-        boundary_[f - nInternal] = flux[f] < 0 ? inflow[f - nInternal] : phi[mesh_.owner()[f]];
+    parallel::forEach(mesh_.nFaces() - nInternal, [&](Index b) {
+        boundary_[b] = flux[nInternal + b] < 0 ? inflow[b] : phi[mesh_.owner()[nInternal + b]];
+    });
     fvm::gaussGradient(mesh_, phi, boundary_, grad_);
     scheme_->weights({mesh_, phi, grad_, flux, deltaT}, beta_);
     interpolationSeconds_ += seconds(t0, Clock::now());
@@ -85,11 +87,11 @@ void AlphaEquation::faceFraction(std::span<const double> flux, double deltaT, st
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Index nInternal = mesh_.nInternalFaces();
-    for (Index f = 0; f < nInternal; ++f) {
+    parallel::forEach(nInternal, [&](Index f) {
         const bool forward = flux[f] >= 0.0;
         const double donor = alpha_[forward ? own[f] : nei[f]], acceptor = alpha_[forward ? nei[f] : own[f]];
         fraction[f] = donor + beta_[f] * (acceptor - donor);
-    }
+    });
     for (Index f = nInternal; f < mesh_.nFaces(); ++f)
         fraction[f] = flux[f] < 0 ? inflow_[f - nInternal] : alpha_[own[f]];
 }
@@ -117,8 +119,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
     residual_ = 0;
     alphaIter_ = alphaOld_;
     if (theta_ > 0.0) {
-        double scale = 0;
-        for (Index c = 0; c < nC; ++c) scale += V[c] / deltaT;
+        const double scale = parallel::sum(nC, [&](Index c) { return V[c] / deltaT; });
         for (int k = 0;; ++k) {
             // The first iterations follow the weights; then they are frozen, so the
             // last iterations converge on a linear problem (the NVD switches
@@ -126,13 +127,11 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
             if (k < weightUpdates_) faceWeights(alphaIter_, fluxNew, inflow_, deltaT);
             const auto t1 = Clock::now();
             fvm::convectiveDivergence(mesh_, fluxNew, alphaIter_, beta_, inflow_, divNew_);
-            double sum = 0;
-            for (Index c = 0; c < nC; ++c) {
+            parallel::forEach(nC, [&](Index c) {
                 residualCells_[c] = -(V[c] * (alphaIter_[c] - alphaOld_[c]) / deltaT + theta_ * divNew_[c] +
                                       (1.0 - theta_) * divOld_[c]);
-                sum += std::abs(residualCells_[c]);
-            }
-            residual_ = sum / scale;
+            });
+            residual_ = parallel::sum(nC, [&](Index c) { return std::abs(residualCells_[c]); }) / scale;
             if (k == 0) stats_.initialResidual = residual_;
             if (residual_ < tolerance_ || k == maxIterations_) {
                 updateSeconds_ += seconds(t1, Clock::now());
@@ -142,7 +141,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
             jacobian_.build(mesh_, fluxNew, beta_, deltaT, theta_);
             std::fill(delta_.begin(), delta_.end(), 0.0);
             jacobian_.sweep(residualCells_, delta_, sweeps_);
-            for (Index c = 0; c < nC; ++c) alphaIter_[c] += delta_[c];
+            parallel::forEach(nC, [&](Index c) { alphaIter_[c] += delta_[c]; });
             ++iterations_;
             updateSeconds_ += seconds(t1, Clock::now());
         }
@@ -156,9 +155,9 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
     const auto t2 = Clock::now();
     if (theta_ > 0.0) fvm::convectiveFaceFlux(mesh_, fluxNew, alphaIter_, beta_, inflow_, alphaFlux_);
     else std::fill(alphaFlux_.begin(), alphaFlux_.end(), 0.0);
-    for (Index f = 0; f < nF; ++f) alphaFlux_[f] = theta_ * alphaFlux_[f] + (1.0 - theta_) * faceFluxOld_[f];
+    parallel::forEach(nF, [&](Index f) { alphaFlux_[f] = theta_ * alphaFlux_[f] + (1.0 - theta_) * faceFluxOld_[f]; });
     fvm::netOutflow(mesh_, alphaFlux_, div_);
-    for (Index c = 0; c < nC; ++c) alpha_[c] = alphaOld_[c] - deltaT / V[c] * div_[c];
+    parallel::forEach(nC, [&](Index c) { alpha_[c] = alphaOld_[c] - deltaT / V[c] * div_[c]; });
     alpha_.correctBoundary();
     updateSeconds_ += seconds(t2, Clock::now());
 }

@@ -8,6 +8,7 @@
 #include "fvm/FluxSums.hpp"
 #include "fvm/NonOrthogonalCorrection.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/ThreadReduce.hpp"
 #include "registry/Registrar.hpp"
 #include "time/TimeControl.hpp"
 
@@ -194,9 +195,8 @@ void IncompressibleFlow::finishStep(double deltaT) {
     }
     // Mass conservation of the step and the change of U.
     fvm::netOutflow(mesh_, flux_, work_);
-    continuityError_ = 0;
-    for (Index c = 0; c < nC; ++c)
-        continuityError_ = std::max(continuityError_, std::abs(work_[c]) / mesh_.geometry().V[c]);
+    continuityError_ =
+        std::max(0.0, parallel::max(nC, [&](Index c) { return std::abs(work_[c]) / mesh_.geometry().V[c]; }));
     change_ = relativeVelocityChange(U_.values(), Ustart_) / deltaT;
     if (steadyTolerance_ > 0 && change_ < steadyTolerance_) steady_ = true;
 }

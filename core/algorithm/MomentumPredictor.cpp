@@ -3,6 +3,7 @@
 #include "fields/ComponentPatchField.hpp"
 #include "fvm/ConvectionKernels.hpp"
 #include "fvm/ConvectionMatrix.hpp"
+#include "fvm/CellGather.hpp"
 #include "fvm/FluxSums.hpp"
 #include "mesh/PolyMesh.hpp"
 
@@ -132,7 +133,7 @@ void MomentumPredictor::transposeViscousTerm(std::span<const double> muFace, std
     // (grad u)^T_f . S_f = sum_j S_j grad(u_j)_f, with grad(u_j)_f interpolated
     // inside and the cell's on the boundary.
     std::fill(result.begin(), result.end(), Vec3::Zero());
-    for (Index f = 0; f < mesh_.nFaces(); ++f) {
+    fvm::gatherFaces(mesh_, result, [&](Index f, bool owner) -> Vec3 {
         const Vec3& S = g.Sf[f];
         const bool internal = f < nInternal;
         Vec3 t = Vec3::Zero();
@@ -142,9 +143,8 @@ void MomentumPredictor::transposeViscousTerm(std::span<const double> muFace, std
             t += S[j] * gf;
         }
         t *= muFace[f];
-        result[own[f]] += t;
-        if (internal) result[nei[f]] -= t;
-    }
+        return owner ? t : Vec3(-t);
+    });
     // Keep the unsolved direction of a 2-D case out.
     for (int k = 0; k < 3; ++k)
         if (std::find(directions_.begin(), directions_.end(), k) == directions_.end())

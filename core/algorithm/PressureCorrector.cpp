@@ -2,6 +2,7 @@
 
 #include "fvm/FluxSums.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/ThreadReduce.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,9 +16,9 @@ namespace {
 // internal face adds |upper| to two diagonals). Asked per solve, as a
 // condition such as inletOutlet fixes p only on faces where flow enters.
 bool boundaryFixesLevel(const fvm::LduSystem& eq) {
-    double diag = 0, offDiagonal = 0;
-    for (double d : eq.diag) diag += std::abs(d);
-    for (std::size_t f = 0; f < eq.upper.size(); ++f) offDiagonal += std::abs(eq.upper[f]) + std::abs(eq.lower[f]);
+    const double diag = parallel::sum(static_cast<Index>(eq.diag.size()), [&](Index c) { return std::abs(eq.diag[c]); });
+    const double offDiagonal = parallel::sum(static_cast<Index>(eq.upper.size()),
+                                             [&](Index f) { return std::abs(eq.upper[f]) + std::abs(eq.lower[f]); });
     // The margin is far above the round-off of the two sums (about N eps) and far
     // below one fixed face's share of the diagonal (about 1/(6 N)).
     return diag - offDiagonal > 1e-9 * diag;
@@ -55,10 +56,11 @@ void PressureCorrector::predictedFlux(fields::CellField<Vec3>& U, std::span<cons
     const auto& nei = mesh_.neighbour();
     const Index nC = mesh_.nCells(), nInternal = mesh_.nInternalFaces(), nF = mesh_.nFaces();
     // u^ = u* - dt a_p, on the boundary through U's conditions.
-    for (Index c = 0; c < nC; ++c) U[c] -= deltaT * acceleration[c];
+    parallel::forEach(nC, [&](Index c) { U[c] -= deltaT * acceleration[c]; });
     U.correctBoundary();
-    for (Index f = 0; f < nInternal; ++f)
+    parallel::forEach(nInternal, [&](Index f) {
         fluxHat_[f] = (g.w[f] * U[own[f]] + (1.0 - g.w[f]) * U[nei[f]]).dot(g.Sf[f]);
+    });
     for (Index f = nInternal; f < nF; ++f) fluxHat_[f] = U.boundaryFaceValue(f).dot(g.Sf[f]);
 }
 
@@ -70,7 +72,7 @@ void PressureCorrector::solve(std::span<const double> faceCoefficient, std::span
     for (int corr = 0; corr <= nNonOrth_; ++corr) {
         eq_.setZero();
         laplacian_.assemble(faceCoefficient, p_, gradP_, eq_);
-        for (Index c = 0; c < nC; ++c) eq_.source[c] -= div_[c];
+        parallel::forEach(nC, [&](Index c) { eq_.source[c] -= div_[c]; });
         pressureFixed_ = boundaryFixesLevel(eq_);
         if (!pressureFixed_) {
             // OpenFOAM's setReference: the matrix of a closed domain is singular.
@@ -86,7 +88,7 @@ void PressureCorrector::solve(std::span<const double> faceCoefficient, std::span
     }
     // The flux the pressure equation made divergence-free: same coefficients and correction.
     laplacian_.faceFlux(faceCoefficient, p_, gradP_, lapFlux_);
-    for (Index f = 0; f < nF; ++f) flux[f] = fluxHat_[f] - lapFlux_[f];
+    parallel::forEach(nF, [&](Index f) { flux[f] = fluxHat_[f] - lapFlux_[f]; });
 }
 
 void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
@@ -96,7 +98,7 @@ void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3
     solve(faceCoefficient, flux);
     // u = u^ - dt/rho grad(p).
     gradient_.gradientOf(p_, gradP_);
-    for (Index c = 0; c < mesh_.nCells(); ++c) U[c] -= deltaT * inverseRho * gradP_[c];
+    parallel::forEach(mesh_.nCells(), [&](Index c) { U[c] -= deltaT * inverseRho * gradP_[c]; });
     U.correctBoundary();
 }
 
@@ -106,7 +108,9 @@ void PressureCorrector::faceAcceleration(std::span<const double> inverseRhoFace,
     // snGrad(p) |S| with the Laplacian's own face gradient (and correction).
     gradient_.gradientOf(p_, gradP_);
     laplacian_.faceFlux(ones_, p_, gradP_, lapFlux_);
-    for (Index f = 0; f < mesh_.nFaces(); ++f) faceForce_[f] = -(lapFlux_[f] + bodyForce[f]) * inverseRhoFace[f];
+    parallel::forEach(mesh_.nFaces(), [&](Index f) {
+        faceForce_[f] = -(lapFlux_[f] + bodyForce[f]) * inverseRhoFace[f];
+    });
     reconstruction.reconstruct(faceForce_, acceleration);
 }
 
@@ -117,11 +121,11 @@ void PressureCorrector::correctBalanced(fields::CellField<Vec3>& U, std::span<co
                                         std::span<double> flux) {
     predictedFlux(U, acceleration, deltaT);
     // Gravity enters as a face flux, where the pressure that holds it acts.
-    for (Index f = 0; f < mesh_.nFaces(); ++f) fluxHat_[f] -= faceCoefficient[f] * bodyForce[f];
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { fluxHat_[f] -= faceCoefficient[f] * bodyForce[f]; });
     solve(faceCoefficient, flux);
     // u = u^ + dt a_P(p), the new acceleration from the same face forces.
     faceAcceleration(inverseRhoFace, bodyForce, reconstruction, accelerationNew_);
-    for (Index c = 0; c < mesh_.nCells(); ++c) U[c] += deltaT * accelerationNew_[c];
+    parallel::forEach(mesh_.nCells(), [&](Index c) { U[c] += deltaT * accelerationNew_[c]; });
     U.correctBoundary();
 }
 

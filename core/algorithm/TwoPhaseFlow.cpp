@@ -10,6 +10,7 @@
 #include "fvm/NonOrthogonalCorrection.hpp"
 #include "mesh/NormalDistance.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/ThreadReduce.hpp"
 #include "registry/Registrar.hpp"
 #include "time/TimeControl.hpp"
 
@@ -234,7 +235,7 @@ void TwoPhaseFlow::updateProperties() {
     const auto& k = split.correctionVectors();
     const Index nInternal = mesh_.nInternalFaces();
     if (split.corrects()) gradient_->gradientOf(rho_, gradRho_);
-    for (Index f = 0; f < nInternal; ++f) {
+    parallel::forEach(nInternal, [&](Index f) {
         const Index o = own[f], n = nei[f];
         rhoFace_[f] = g.w[f] * rho_[o] + (1.0 - g.w[f]) * rho_[n];
         muFace_[f] = g.w[f] * mu_[o] + (1.0 - g.w[f]) * mu_[n];
@@ -245,7 +246,7 @@ void TwoPhaseFlow::updateProperties() {
         double snGrad = a[f] * (rho_[n] - rho_[o]);
         if (split.corrects()) snGrad += k[f].dot(g.w[f] * gradRho_[o] + (1.0 - g.w[f]) * gradRho_[n]);
         bodyForce_[f] = ghFace_[f] * snGrad;
-    }
+    });
     for (Index f = nInternal; f < mesh_.nFaces(); ++f) {
         rhoFace_[f] = rho_.boundaryFaceValue(f);
         muFace_[f] = mu_.boundaryFaceValue(f);
@@ -254,11 +255,11 @@ void TwoPhaseFlow::updateProperties() {
                               : ghFace_[f] * g.magSf[f] * (rhoFace_[f] - rho_[own[f]]) /
                                     mesh::flooredNormalDistance(g.Sf[f], g.magSf[f], g.d[f]);
     }
-    for (Index f = 0; f < mesh_.nFaces(); ++f) inverseRhoFace_[f] = 1.0 / rhoFace_[f];
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { inverseRhoFace_[f] = 1.0 / rhoFace_[f]; });
 }
 
 void TwoPhaseFlow::updateStaticPressure() {
-    for (Index c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * ghCell_[c];
+    parallel::forEach(mesh_.nCells(), [&](Index c) { p_[c] = pRgh_[c] + rho_[c] * ghCell_[c]; });
     for (Index patch = 0; patch < static_cast<Index>(mesh_.patches().size()); ++patch) {
         auto faces = dynamic_cast<fields::CalculatedPatchField<double>&>(p_.boundary(patch)).faceValues();
         const Index start = mesh_.patches()[patch].start;
@@ -274,7 +275,7 @@ void TwoPhaseFlow::updateMassFlux(double deltaT) {
     // asked to give more mass than it has.
     alphaEquation_->faceFraction(flux_, deltaT, alphaFace_);
     const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
-    for (Index f = 0; f < mesh_.nFaces(); ++f) massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux_[f];
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux_[f]; });
 }
 
 void TwoPhaseFlow::stateRestored(double t) {
@@ -310,7 +311,7 @@ void TwoPhaseFlow::beginStep(double t, double deltaT) {
     U_.updateBoundary(t + deltaT);
     pRgh_.updateBoundary(t + deltaT);
     momentum_->syncComponents();
-    for (Index f = 0; f < mesh_.nFaces(); ++f) pressureCoefficient_[f] = deltaT * inverseRhoFace_[f];
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { pressureCoefficient_[f] = deltaT * inverseRhoFace_[f]; });
     // A closed domain pins p (not p_rgh) in pRefCell, as interFoam does.
     pressure_->setReferenceValue(pRefValue_ - rho_[pRefCell_] * ghCell_[pRefCell_]);
 }
@@ -346,7 +347,6 @@ void TwoPhaseFlow::transport(double, double deltaT) {
 
 void TwoPhaseFlow::finishStep(double) {
     const Index nC = mesh_.nCells();
-    waterVolume_ = 0;
     minAlpha_ = 1e300;
     maxAlpha_ = -1e300;
     for (Index c = 0; c < nC; ++c) {
@@ -358,14 +358,13 @@ void TwoPhaseFlow::finishStep(double) {
         if (alpha_[c] < -0.1 || alpha_[c] > 1.1)
             failAt(mesh_, c,
                    "alpha left [0, 1] (" + std::to_string(alpha_[c]) + "): lower time.maxInterfaceCourant");
-        waterVolume_ += alpha_[c] * mesh_.geometry().V[c];
         minAlpha_ = std::min(minAlpha_, alpha_[c]);
         maxAlpha_ = std::max(maxAlpha_, alpha_[c]);
     }
+    waterVolume_ = parallel::sum(nC, [&](Index c) { return alpha_[c] * mesh_.geometry().V[c]; });
     fvm::netOutflow(mesh_, flux_, work_);
-    continuityError_ = 0;
-    for (Index c = 0; c < nC; ++c)
-        continuityError_ = std::max(continuityError_, std::abs(work_[c]) / mesh_.geometry().V[c]);
+    continuityError_ =
+        std::max(0.0, parallel::max(nC, [&](Index c) { return std::abs(work_[c]) / mesh_.geometry().V[c]; }));
 }
 
 std::vector<io::CellArray> TwoPhaseFlow::fieldArrays(const std::vector<std::string>& names) {

@@ -5,9 +5,26 @@
 
 namespace numels::fields {
 
+namespace {
+// Component k of the vector condition's coefficients. The vector scratch is
+// per thread (and sized once), so const calls from several threads share
+// nothing mutable.
+void copyComponent(const PatchField<Vec3>& vector,
+                   void (PatchField<Vec3>::*coeffs)(std::span<Vec3>, std::span<Vec3>) const, int k,
+                   std::span<double> internal, std::span<double> boundary) {
+    thread_local std::vector<Vec3> vi, vb;
+    vi.resize(static_cast<std::size_t>(vector.size()));
+    vb.resize(static_cast<std::size_t>(vector.size()));
+    (vector.*coeffs)(vi, vb);
+    for (std::size_t i = 0; i < vi.size(); ++i) {
+        internal[i] = vi[i][k];
+        boundary[i] = vb[i][k];
+    }
+}
+}  // namespace
+
 ComponentPatchField::ComponentPatchField(const PatchContext& context, const PatchField<Vec3>& vector, int component)
-    : PatchField<double>(context), vector_(vector), component_(component), internal_(vector.size()),
-      boundary_(vector.size()) {}
+    : PatchField<double>(context), vector_(vector), component_(component) {}
 
 void ComponentPatchField::evaluate(std::span<const double>) {
     const auto v = vector_.values();
@@ -15,19 +32,11 @@ void ComponentPatchField::evaluate(std::span<const double>) {
 }
 
 void ComponentPatchField::valueCoeffs(std::span<double> internal, std::span<double> boundary) const {
-    vector_.valueCoeffs(internal_, boundary_);
-    for (Index i = 0; i < size(); ++i) {
-        internal[i] = internal_[i][component_];
-        boundary[i] = boundary_[i][component_];
-    }
+    copyComponent(vector_, &PatchField<Vec3>::valueCoeffs, component_, internal, boundary);
 }
 
 void ComponentPatchField::gradientCoeffs(std::span<double> internal, std::span<double> boundary) const {
-    vector_.gradientCoeffs(internal_, boundary_);
-    for (Index i = 0; i < size(); ++i) {
-        internal[i] = internal_[i][component_];
-        boundary[i] = boundary_[i][component_];
-    }
+    copyComponent(vector_, &PatchField<Vec3>::gradientCoeffs, component_, internal, boundary);
 }
 
 void attachComponentBoundary(CellField<double>& scalar, const CellField<Vec3>& vector, int component,

@@ -20,7 +20,6 @@ public:
 private:
     const PatchField<Vec3>& vector_;
     int component_;
-    mutable std::vector<Vec3> internal_, boundary_;
 };
 
 /// Make `scalar` (the component field) carry component k of `vector`'s conditions.

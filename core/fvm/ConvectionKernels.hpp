@@ -32,8 +32,16 @@ NUMELS_API void convectiveFaceFlux(const mesh::PolyMesh& mesh, std::span<const d
 /// A(beta) the convection operator of convectiveDivergence for fixed beta.
 /// For Co < 1 it is diagonally dominant; solved approximately by symmetric
 /// Gauss-Seidel sweeps. Rows are stored per cell (CSR, pattern built once).
+/// For threads the cells are cut into chunks of sweepChunk consecutive cells,
+/// coloured so that no two chunks of a colour are coupled: a sweep relaxes
+/// the colours in turn, the chunks of one colour at the same time, each
+/// chunk's cells in order. The ordering is the mesh's, so the result is the
+/// same for any thread count; a mesh of one chunk gets the lexicographic sweep.
 class NUMELS_API ConvectionOperator {
 public:
+    /// Cells per chunk of the coloured sweep.
+    static constexpr Index sweepChunk = 1024;
+
     /// The sparsity pattern (cell neighbours) of a mesh; call once.
     void setPattern(const mesh::PolyMesh& mesh);
     /// Refill the coefficients for a flux, weights, time step and theta.
@@ -43,12 +51,16 @@ public:
     void sweep(std::span<const double> rhs, std::span<double> x, int sweeps) const;
 
 private:
+    void colourChunks(Index nCells);
+
     std::vector<double> diag_;
     std::vector<Index> start_;      ///< CSR offsets of each cell's off-diagonal entries
     std::vector<Index> column_;
     std::vector<double> coeff_;
     std::vector<Index> ownerSlot_;  ///< per internal face: the slot of the neighbour in the owner's row
     std::vector<Index> neighbourSlot_;
+    std::vector<Index> colourStart_;  ///< chunks_ of colour k: [colourStart_[k], colourStart_[k + 1])
+    std::vector<Index> chunks_;       ///< chunk ids, grouped by colour, increasing within one
 };
 
 }  // namespace numels::fvm

@@ -1,7 +1,9 @@
 #include "fvm/ConvectionMatrix.hpp"
 
 #include "fields/CellField.hpp"
+#include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 
 #include <vector>
 
@@ -10,17 +12,18 @@ namespace numels::fvm {
 void addConvection(const mesh::PolyMesh& mesh, std::span<const double> flux, std::span<const double> beta,
                    const fields::CellField<double>& phi, double scale, LduSystem& eq) {
     const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    for (Index f = 0; f < mesh.nInternalFaces(); ++f) {
+    // Weights of the owner and neighbour values in phi_f.
+    const auto wOwn = [&](Index f) { return flux[f] >= 0 ? 1.0 - beta[f] : beta[f]; };
+    parallel::forEach(mesh.nInternalFaces(), [&](Index f) {
         const double F = scale * flux[f];
-        // Weights of the owner and neighbour values in phi_f.
-        const double wOwn = flux[f] >= 0 ? 1.0 - beta[f] : beta[f];
-        const double wNei = 1.0 - wOwn;
-        eq.diag[own[f]] += F * wOwn;
-        eq.upper[f] += F * wNei;
-        eq.lower[f] -= F * wOwn;
-        eq.diag[nei[f]] -= F * wNei;
-    }
+        eq.upper[f] += F * (1.0 - wOwn(f));
+        eq.lower[f] -= F * wOwn(f);
+    });
+    gatherInternalFaces(mesh, std::span<double>(eq.diag), [&](Index f, bool owner) {
+        const double F = scale * flux[f];
+        return owner ? F * wOwn(f) : -(F * (1.0 - wOwn(f)));
+    });
+    // Boundary faces after the internal ones, as a loop over faces adds them.
     thread_local std::vector<double> vi, vb;  // per-thread scratch: no allocation once sized
     for (Index p = 0; p < static_cast<Index>(mesh.patches().size()); ++p) {
         const auto& patch = mesh.patches()[p];

@@ -1,6 +1,8 @@
 #include "fvm/FaceReconstruction.hpp"
 
+#include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 
 #include <Eigen/LU>
 
@@ -27,18 +29,13 @@ FaceReconstruction::FaceReconstruction(const mesh::PolyMesh& mesh) : mesh_(mesh)
 
 void FaceReconstruction::reconstruct(std::span<const double> faceFlux, std::span<Vec3> cellVector) const {
     const auto& g = mesh_.geometry();
-    const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
     const Index nInternal = mesh_.nInternalFaces();
     std::fill(cellVector.begin(), cellVector.end(), Vec3::Zero());
-    for (Index f = 0; f < nInternal; ++f) {
-        const Vec3 s = g.Sf[f] * (faceFlux[f] / g.magSf[f]);
-        cellVector[own[f]] += s;
-        cellVector[nei[f]] += s;
-    }
-    for (Index f = nInternal; f < mesh_.nFaces(); ++f)
-        if (!skip_[f - nInternal]) cellVector[own[f]] += g.Sf[f] * (faceFlux[f] / g.magSf[f]);
-    for (Index c = 0; c < mesh_.nCells(); ++c) cellVector[c] = inverse_[c] * cellVector[c];
+    gatherFaces(mesh_, cellVector, [&](Index f, bool) -> Vec3 {
+        if (f >= nInternal && skip_[f - nInternal]) return Vec3::Zero();
+        return g.Sf[f] * (faceFlux[f] / g.magSf[f]);
+    });
+    parallel::forEach(mesh_.nCells(), [&](Index c) { cellVector[c] = inverse_[c] * cellVector[c]; });
 }
 
 }  // namespace numels::fvm

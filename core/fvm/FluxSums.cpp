@@ -1,6 +1,8 @@
 #include "fvm/FluxSums.hpp"
 
+#include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/ThreadReduce.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,29 +10,20 @@
 namespace numels::fvm {
 
 void netOutflow(const mesh::PolyMesh& mesh, std::span<const double> flux, std::span<double> div) {
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
     std::fill(div.begin(), div.begin() + mesh.nCells(), 0.0);
-    for (Index f = 0; f < mesh.nFaces(); ++f) {
-        div[own[f]] += flux[f];
-        if (f < mesh.nInternalFaces()) div[nei[f]] -= flux[f];
-    }
+    gatherFaces(mesh, div, [&](Index f, bool owner) { return owner ? flux[f] : -flux[f]; });
 }
 
 void cellCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> courant) {
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
+    const auto& V = mesh.geometry().V;
     std::fill(courant.begin(), courant.begin() + mesh.nCells(), 0.0);
-    for (Index f = 0; f < mesh.nFaces(); ++f) {
-        courant[own[f]] += std::abs(flux[f]);
-        if (f < mesh.nInternalFaces()) courant[nei[f]] += std::abs(flux[f]);
-    }
-    for (Index c = 0; c < mesh.nCells(); ++c) courant[c] *= 0.5 * deltaT / mesh.geometry().V[c];
+    gatherFaces(mesh, courant, [&](Index f, bool) { return std::abs(flux[f]); });
+    parallel::forEach(mesh.nCells(), [&](Index c) { courant[c] *= 0.5 * deltaT / V[c]; });
 }
 
 double maxCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> work) {
     cellCourant(mesh, flux, deltaT, work);
-    return *std::max_element(work.begin(), work.begin() + mesh.nCells());
+    return parallel::max(mesh.nCells(), [&](Index c) { return work[c]; });
 }
 
 }  // namespace numels::fvm

@@ -1,6 +1,8 @@
 #include "fvm/GaussGradient.hpp"
 
+#include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 
 namespace numels::fvm {
 
@@ -10,15 +12,14 @@ void gaussGradient(const mesh::PolyMesh& mesh, std::span<const double> phi, std:
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const Index nInternal = mesh.nInternalFaces();
-    for (Index c = 0; c < mesh.nCells(); ++c) grad[c].setZero();
-    for (Index f = 0; f < nInternal; ++f) {
+    parallel::forEach(mesh.nCells(), [&](Index c) { grad[c].setZero(); });
+    gatherFaces(mesh, grad, [&](Index f, bool owner) -> Vec3 {
+        if (f >= nInternal) return boundaryValues[f - nInternal] * g.Sf[f];
         const double phiF = g.w[f] * phi[own[f]] + (1.0 - g.w[f]) * phi[nei[f]];
         const Vec3 flux = phiF * g.Sf[f];
-        grad[own[f]] += flux;
-        grad[nei[f]] -= flux;
-    }
-    for (Index f = nInternal; f < mesh.nFaces(); ++f) grad[own[f]] += boundaryValues[f - nInternal] * g.Sf[f];
-    for (Index c = 0; c < mesh.nCells(); ++c) grad[c] /= g.V[c];
+        return owner ? flux : Vec3(-flux);
+    });
+    parallel::forEach(mesh.nCells(), [&](Index c) { grad[c] /= g.V[c]; });
 }
 
 }  // namespace numels::fvm

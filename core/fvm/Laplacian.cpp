@@ -4,7 +4,9 @@
 #include "fields/CellField.hpp"
 #include "fvm/FluxSums.hpp"
 #include "fvm/GradientScheme.hpp"
+#include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -32,18 +34,19 @@ void Laplacian::checkSizes(std::span<const double> gamma, const fields::CellFiel
             throw InputError("field " + phi.name() + " has no condition on patch \"" + mesh_.patches()[p].name + "\"");
 }
 
-template <class Add>
-void Laplacian::forEachCorrectionFlux(std::span<const double> gamma, const fields::CellField<double>& phi,
-                                      std::span<const Vec3> gradPhi, Add&& add) const {
-    if (!split_.corrects()) return;
+double Laplacian::correctionFlux(std::span<const double> gamma, std::span<const Vec3> gradPhi, Index f) const {
     const auto& g = mesh_.geometry();
+    const Index o = mesh_.owner()[f], n = mesh_.neighbour()[f];
+    const Vec3 gradF = g.w[f] * gradPhi[o] + (1.0 - g.w[f]) * gradPhi[n];
+    return gamma[f] * split_.correctionVectors()[f].dot(gradF);
+}
+
+template <class Add>
+void Laplacian::forEachBoundaryCorrectionFlux(std::span<const double> gamma, const fields::CellField<double>& phi,
+                                              std::span<const Vec3> gradPhi, Add&& add) const {
+    if (!split_.corrects()) return;
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
     const auto& k = split_.correctionVectors();
-    for (Index f = 0; f < mesh_.nInternalFaces(); ++f) {
-        const Vec3 gradF = g.w[f] * gradPhi[own[f]] + (1.0 - g.w[f]) * gradPhi[nei[f]];
-        add(f, gamma[f] * k[f].dot(gradF));
-    }
     for (Index p = 0; p < static_cast<Index>(mesh_.patches().size()); ++p) {
         const auto& patch = mesh_.patches()[p];
         // A prescribed normal gradient is already the normal gradient.
@@ -73,15 +76,13 @@ void Laplacian::assembleImplicit(std::span<const double> gamma, const fields::Ce
         throw std::invalid_argument("Laplacian: the LduSystem is not sized for the mesh (call resize)");
     const auto& g = mesh_.geometry();
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
     const auto& a = split_.implicitCoeffs();
-    for (Index f = 0; f < mesh_.nInternalFaces(); ++f) {
+    parallel::forEach(mesh_.nInternalFaces(), [&](Index f) {
         const double c = scale * gamma[f] * a[f];
-        eq.diag[own[f]] += c;
-        eq.diag[nei[f]] += c;
         eq.upper[f] -= c;
         eq.lower[f] -= c;
-    }
+    });
+    gatherInternalFaces(mesh_, std::span<double>(eq.diag), [&](Index f, bool) { return scale * gamma[f] * a[f]; });
     forEachBoundaryGradient(phi, [&](Index f, double gi, double gb) {
         // -F_b = -gamma |S_f| (gi phi_P + gb): gi to the diagonal, gb to the right-hand side.
         const double c = scale * gamma[f] * g.magSf[f];
@@ -93,15 +94,15 @@ void Laplacian::assembleImplicit(std::span<const double> gamma, const fields::Ce
 void Laplacian::addCorrection(std::span<const double> gamma, const fields::CellField<double>& phi,
                               std::span<const Vec3> gradPhi, std::span<double> source, double scale) const {
     checkSizes(gamma, phi, gradPhi, true, source.size());
+    if (!split_.corrects()) return;
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
-    const Index nInternal = mesh_.nInternalFaces();
     // The explicit flux leaves the owner and enters the neighbour; -F on the
     // left-hand side is +F on the right.
-    forEachCorrectionFlux(gamma, phi, gradPhi, [&](Index f, double flux) {
-        source[own[f]] += scale * flux;
-        if (f < nInternal) source[nei[f]] -= scale * flux;
+    gatherInternalFaces(mesh_, source, [&](Index f, bool owner) {
+        const double F = scale * correctionFlux(gamma, gradPhi, f);
+        return owner ? F : -F;
     });
+    forEachBoundaryCorrectionFlux(gamma, phi, gradPhi, [&](Index f, double flux) { source[own[f]] += scale * flux; });
 }
 
 void Laplacian::assemble(std::span<const double> gamma, const fields::CellField<double>& phi,
@@ -136,12 +137,16 @@ void Laplacian::faceFlux(std::span<const double> gamma, const fields::CellField<
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const auto& a = split_.implicitCoeffs();
-    std::fill(flux.begin(), flux.begin() + mesh_.nFaces(), 0.0);
-    for (Index f = 0; f < mesh_.nInternalFaces(); ++f) flux[f] = gamma[f] * a[f] * (phi[nei[f]] - phi[own[f]]);
+    const bool corrects = split_.corrects();
+    parallel::forEach(mesh_.nInternalFaces(), [&](Index f) {
+        flux[f] = gamma[f] * a[f] * (phi[nei[f]] - phi[own[f]]);
+        if (corrects) flux[f] += correctionFlux(gamma, gradPhi, f);
+    });
+    std::fill(flux.begin() + mesh_.nInternalFaces(), flux.begin() + mesh_.nFaces(), 0.0);
     forEachBoundaryGradient(phi, [&](Index f, double gi, double gb) {
         flux[f] = gamma[f] * g.magSf[f] * (gi * phi[own[f]] + gb);
     });
-    forEachCorrectionFlux(gamma, phi, gradPhi, [&](Index f, double F) { flux[f] += F; });
+    forEachBoundaryCorrectionFlux(gamma, phi, gradPhi, [&](Index f, double F) { flux[f] += F; });
 }
 
 void Laplacian::apply(std::span<const double> gamma, const fields::CellField<double>& phi,

@@ -81,14 +81,16 @@ public:
 private:
     void checkSizes(std::span<const double> gamma, const fields::CellField<double>& phi,
                     std::span<const Vec3> gradPhi, bool needsGradient, std::size_t nOut) const;
-    /// Explicit correction flux k . grad(phi)_f times gamma on every face it applies to,
-    /// handed to `add(face, owner-outward flux)`.
-    /// The condition's normal-gradient coefficients (gi, gb) of every boundary
-    /// face outside empty patches, handed to `use(face, gi, gb)`.
+    /// The normal-gradient coefficients (gi, gb) of the condition of every
+    /// boundary face outside empty patches, handed to `use(face, gi, gb)`.
     template <class Use> void forEachBoundaryGradient(const fields::CellField<double>& phi, Use&& use) const;
+    /// Explicit correction flux gamma k . grad(phi)_f of an internal face.
+    double correctionFlux(std::span<const double> gamma, std::span<const Vec3> gradPhi, Index f) const;
+    /// The same on every boundary face it applies to (patches that fix the
+    /// value), handed to `add(face, owner-outward flux)`.
     template <class Add>
-    void forEachCorrectionFlux(std::span<const double> gamma, const fields::CellField<double>& phi,
-                               std::span<const Vec3> gradPhi, Add&& add) const;
+    void forEachBoundaryCorrectionFlux(std::span<const double> gamma, const fields::CellField<double>& phi,
+                                       std::span<const Vec3> gradPhi, Add&& add) const;
 
     const mesh::PolyMesh& mesh_;
     const GradientScheme& gradient_;

@@ -9,6 +9,7 @@
 #include "Types.hpp"
 #include "fvm/FaceInterpolation.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -121,7 +122,7 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
     const auto& own = in.mesh.owner();
     const auto& nei = in.mesh.neighbour();
     const Index nInternal = in.mesh.nInternalFaces();
-    for (Index f = 0; f < nInternal; ++f) {
+    parallel::forEach(nInternal, [&](Index f) {
         const double flux = in.flux[f];
         const bool ownerIsDonor = flux >= 0.0;
         const Index c = ownerIsDonor ? own[f] : nei[f];
@@ -135,7 +136,7 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
                              g.V[c],
                              in.deltaT};
         beta[f] = rule(face);
-    }
+    });
 }
 
 }  // namespace numels::fvm::nvd

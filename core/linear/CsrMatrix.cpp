@@ -2,6 +2,7 @@
 
 #include "fvm/LduSystem.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -122,11 +123,11 @@ void CsrMatrix::checkSizes(std::span<const double> x, std::span<const double> y)
 
 void CsrMatrix::multiply(std::span<const double> x, std::span<double> y) const {
     checkSizes(x, y);
-    for (Index r = 0; r < nRows_; ++r) {
+    parallel::forEach(nRows_, [&](Index r) {
         double sum = 0.0;
         for (Index k = rowStart_[r]; k < rowStart_[r + 1]; ++k) sum += values_[k] * x[columns_[k]];
         y[r] = sum;
-    }
+    });
 }
 
 void CsrMatrix::residual(std::span<const double> b, std::span<const double> x, std::span<double> r) const {

@@ -1,7 +1,11 @@
 #pragma once
 // The few vector reductions and updates the Krylov solvers need, inline.
-// Every reduction is a plain serial sum here; with domain decomposition these
-// are the calls that go through the communicator (DESIGN.md §8).
+// The sums are parallel::sum (fixed chunks added in order: the same bits for
+// any thread count); with domain decomposition these are the calls that go
+// through the communicator (DESIGN.md §8).
+#include "Types.hpp"
+#include "parallel/ThreadReduce.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -9,16 +13,12 @@
 namespace numels::linear {
 
 inline double dot(std::span<const double> a, std::span<const double> b) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
-    return sum;
+    return parallel::sum(static_cast<Index>(a.size()), [&](Index i) { return a[i] * b[i]; });
 }
 
 /// sum |a_i|: the numerator of the normalised residual.
 inline double sumMag(std::span<const double> a) {
-    double sum = 0.0;
-    for (double v : a) sum += std::abs(v);
-    return sum;
+    return parallel::sum(static_cast<Index>(a.size()), [&](Index i) { return std::abs(a[i]); });
 }
 
 }  // namespace numels::linear

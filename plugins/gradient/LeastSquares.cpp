@@ -1,6 +1,8 @@
 #include "LeastSquares.hpp"
 
+#include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Threads.hpp"
 #include "registry/Registrar.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -67,15 +69,13 @@ void LeastSquares::gradient(std::span<const double> phi, std::span<const double>
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Index nInternal = mesh_.nInternalFaces();
-    for (Index c = 0; c < mesh_.nCells(); ++c) grad[c].setZero();
-    for (Index f = 0; f < nInternal; ++f) {
-        const double jump = phi[nei[f]] - phi[own[f]];
-        grad[own[f]] += jump * ownerVectors_[f];
-        grad[nei[f]] += jump * neighbourVectors_[f];
-    }
+    parallel::forEach(mesh_.nCells(), [&](Index c) { grad[c].setZero(); });
     // Empty faces have zero vectors: their values never enter.
-    for (Index f = nInternal; f < mesh_.nFaces(); ++f)
-        grad[own[f]] += (boundaryValues[f - nInternal] - phi[own[f]]) * ownerVectors_[f];
+    fvm::gatherFaces(mesh_, grad, [&](Index f, bool owner) -> Vec3 {
+        if (f >= nInternal) return (boundaryValues[f - nInternal] - phi[own[f]]) * ownerVectors_[f];
+        const double jump = phi[nei[f]] - phi[own[f]];
+        return jump * (owner ? ownerVectors_[f] : neighbourVectors_[f]);
+    });
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #include "BiCgStab.hpp"
 
 #include "linear/VectorOps.hpp"
+#include "parallel/Threads.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
@@ -30,7 +31,7 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
     SolveStats stats;
     A.multiply(x, y_);
     const double normFactor = A.normFactor(b, x, y_);
-    for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - y_[i];
+    parallel::forEach(static_cast<Index>(n), [&](Index i) { r_[i] = b[i] - y_[i]; });
     stats.initialResidual = sumMag(r_) / normFactor;
     stats.finalResidual = stats.initialResidual;
     checkFinite("bicgstab", stats.initialResidual);
@@ -57,14 +58,14 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
         } else {
             if (omega == 0.0) breakdown("omega");
             const double beta = (rho / rhoOld) * (alpha / omega);
-            for (std::size_t i = 0; i < n; ++i) p_[i] = r_[i] + beta * (p_[i] - omega * Ay_[i]);
+            parallel::forEach(static_cast<Index>(n), [&](Index i) { p_[i] = r_[i] + beta * (p_[i] - omega * Ay_[i]); });
         }
         preconditioner_->apply(p_, y_);
         A.multiply(y_, Ay_);
         const double r0Ay = dot(r0_, Ay_);
         if (r0Ay == 0.0) breakdown("r0.Ay");
         alpha = rho / r0Ay;
-        for (std::size_t i = 0; i < n; ++i) s_[i] = r_[i] - alpha * Ay_[i];
+        parallel::forEach(static_cast<Index>(n), [&](Index i) { s_[i] = r_[i] - alpha * Ay_[i]; });
         stats.finalResidual = sumMag(s_) / normFactor;
         checkFinite("bicgstab", stats.finalResidual);
         // Half-step convergence: x + alpha y already solves it.
@@ -80,10 +81,10 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
         // t = 0 with s != 0 would need A z = 0 for z = M^-1 s != 0: singular.
         if (tt == 0.0) breakdown("t.t");
         omega = dot(t_, s_) / tt;
-        for (std::size_t i = 0; i < n; ++i) {
+        parallel::forEach(static_cast<Index>(n), [&](Index i) {
             x[i] += alpha * y_[i] + omega * z_[i];
             r_[i] = s_[i] - omega * t_[i];
-        }
+        });
         stats.finalResidual = sumMag(r_) / normFactor;
         checkFinite("bicgstab", stats.finalResidual);
     } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));

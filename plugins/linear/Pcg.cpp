@@ -1,6 +1,7 @@
 #include "Pcg.hpp"
 
 #include "linear/VectorOps.hpp"
+#include "parallel/Threads.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
@@ -28,7 +29,7 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
     SolveStats stats;
     A.multiply(x, w_);
     const double normFactor = A.normFactor(b, x, w_);
-    for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - w_[i];
+    parallel::forEach(static_cast<Index>(n), [&](Index i) { r_[i] = b[i] - w_[i]; });
     stats.initialResidual = sumMag(r_) / normFactor;
     stats.finalResidual = stats.initialResidual;
     checkFinite("pcg", stats.initialResidual);
@@ -43,10 +44,10 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
             preconditioner_->apply(r_, w_);
             wr = dot(w_, r_);
             if (stats.iterations == 0) {
-                for (std::size_t i = 0; i < n; ++i) p_[i] = w_[i];
+                parallel::forEach(static_cast<Index>(n), [&](Index i) { p_[i] = w_[i]; });
             } else {
                 const double beta = wr / wrOld;
-                for (std::size_t i = 0; i < n; ++i) p_[i] = w_[i] + beta * p_[i];
+                parallel::forEach(static_cast<Index>(n), [&](Index i) { p_[i] = w_[i] + beta * p_[i]; });
             }
             A.multiply(p_, w_);
             const double wp = dot(w_, p_);
@@ -60,10 +61,10 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
                                 ": the matrix is not positive definite (use bicgstab for a non-symmetric one)");
             }
             const double alpha = wr / wp;
-            for (std::size_t i = 0; i < n; ++i) {
+            parallel::forEach(static_cast<Index>(n), [&](Index i) {
                 x[i] += alpha * p_[i];
                 r_[i] -= alpha * w_[i];
-            }
+            });
             stats.finalResidual = sumMag(r_) / normFactor;
             checkFinite("pcg", stats.finalResidual);
         } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));
