@@ -19,15 +19,31 @@ namespace {
 
 constexpr const char* usage =
     "usage:\n"
-    "  numels run CASE [--set KEY=VALUE]... [--restart]\n"
+    "  numels run CASE [--set KEY=VALUE]... [--restart] [--threads N]\n"
     "                                          run a case (VALUE is JSON; KEY like mesh.blocks.0.cells);\n"
-    "                                          --restart continues from CASE/checkpoint\n"
+    "                                          --restart continues from CASE/checkpoint;\n"
+    "                                          --threads N runs the loops on N threads (default 1)\n"
     "  numels check CASE [--set KEY=VALUE]...  read and validate everything, print mesh quality; solve nothing\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
     "  numels COMMAND --help                   a command's options and exit status\n"
     "  numels --version                        the version and git revision\n"
     "Plugins: the built-in folder, then every folder in NUMELS_PLUGIN_PATH (colon-separated),\n"
     "then the case's \"plugins\".\n";
+
+// --threads N: a whole number of at least 1; anything else is an input error.
+int threadsArgument(const std::string& text) {
+    std::size_t used = 0;
+    long n = 0;
+    try {
+        n = std::stol(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || n < 1 || n > 4096)
+        throw InputError("--threads: expected a whole number of threads >= 1 (e.g. --threads 2), found \"" + text +
+                         "\"");
+    return static_cast<int>(n);
+}
 
 CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std::string& command) {
     CaseArguments a;
@@ -40,6 +56,10 @@ CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std
             a.overrides.push_back(s.substr(6));
         } else if (s == "--restart" && command == "run") {
             a.restart = true;
+        } else if ((s == "--threads" || s.rfind("--threads=", 0) == 0) && command == "run") {
+            if (s == "--threads" && i + 1 >= args.size())
+                throw InputError("--threads needs a number of threads N >= 1\n" + std::string(usage));
+            a.threads = threadsArgument(s == "--threads" ? args[++i] : s.substr(10));
         } else if (s.rfind("--", 0) == 0) {
             throw InputError("unknown option " + s + " for " + command + "\n" + usage);
         } else if (a.casePath.empty()) {

@@ -13,12 +13,15 @@ constexpr const char* setOption =
     "                    true, [64,64,1], {\"type\":\"CICSAM\"}, \"text\"; a bare word is a string.\n";
 
 constexpr const char* runHelp =
-    "usage: numels run CASE [--set KEY=VALUE]... [--restart]\n"
+    "usage: numels run CASE [--set KEY=VALUE]... [--restart] [--threads N]\n"
     "Run a case: read and check CASE/case.json (or the .json file given), build the\n"
     "mesh, solve to time.endTime and write CASE/output/.\n"
     "options:\n"
     "%SET%"
     "  --restart         continue from CASE/checkpoint (same results as an uninterrupted run)\n"
+    "  --threads N       run the cell and face loops on N threads (OpenMP; default 1, also\n"
+    "                    --threads=N). The results are the same for every N, to the bit;\n"
+    "                    the log's header says how many ran\n"
     "  --help            this text\n"
     "exit status:\n"
     "  0  the run finished\n"

@@ -7,9 +7,11 @@
 #include "Help.hpp"
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
+#include "parallel/Threads.hpp"
 
 #include <ctime>
 #include <iostream>
+#include <string>
 
 namespace numels::cli {
 
@@ -41,6 +43,7 @@ int checkCommand(const CaseArguments& args, registry::PluginLoader& loader) {
 }
 
 int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
+    parallel::setThreadCount(args.threads);
     const algorithm::Case c(args.casePath, args.overrides, loader);
     const auto mesh = checkedMesh(c, false);
     io::Log log;
@@ -54,7 +57,8 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     if (!version.empty() && version.back() == '\n') version.pop_back();
     const std::vector<std::string> header{version, "command: " + args.commandLine,
                                           "case: " + std::filesystem::absolute(c.dir()).string(),
-                                          std::string("date: ") + date, "threads: 1"};
+                                          std::string("date: ") + date,
+                                          "threads: " + std::to_string(parallel::threadCount())};
     try {
         loop.run(header);
     } catch (const algorithm::StopRequested&) {

@@ -12,6 +12,7 @@ struct CaseArguments {
     std::filesystem::path casePath;
     std::vector<std::string> overrides;
     bool restart = false;  ///< run: continue from CASE/checkpoint
+    int threads = 1;       ///< run: threads of the cell and face loops (--threads N)
     std::string commandLine;  ///< as typed, for the log's header
 };
 

@@ -171,3 +171,15 @@ numels_error_test(prghPressureOnAVector "boundary.walls.U.type: unknown vector b
                   check ${stillWater} "--set=boundary.walls.U={\"type\":\"prghPressure\",\"p\":0}")
 numels_error_test(prghPressureOnTheWrongField "prghPressure sets p_rgh from a pressure; it cannot serve \"alpha\""
                   check ${stillWater} "--set=boundary.walls.alpha={\"type\":\"prghPressure\",\"p\":0}")
+
+# numels run --threads N: a whole number of at least 1, rejected before the case is read.
+numels_error_test(threadsZero "--threads: expected a whole number of threads >= 1 \\(e.g. --threads 2\\), found \"0\""
+                  run ${base} --threads 0)
+numels_error_test(threadsNegative "--threads: expected a whole number of threads >= 1 .*found \"-2\"" run ${base} --threads=-2)
+numels_error_test(threadsNotANumber "--threads: expected a whole number of threads >= 1 .*found \"two\"" run ${base} --threads two)
+numels_error_test(threadsFraction "--threads: expected a whole number of threads >= 1 .*found \"1.5\"" run ${base} --threads 1.5)
+numels_error_test(threadsWithoutNumber "--threads needs a number of threads N >= 1" run ${base} --threads)
+numels_error_test(threadsOnlyForRun "unknown option --threads for check" check ${base} --threads 2)
+add_test(NAME errors.runHelpSaysThreads COMMAND ${expectSuccess} "--threads N +run the cell and face loops on N threads"
+         ${numels} run --help)
+set_tests_properties(errors.runHelpSaysThreads PROPERTIES LABELS "errors;quick")
