@@ -8,8 +8,18 @@
 // step), the largest water-volume change and the surge front along the
 // floor at fixed times. The run is the loop's own run(), as `numels run`
 // does it, into a temporary folder.
-//   build/tests/damBreakObstacleBench [END_TIME] [LARGEST_FACTOR]
+//
+// THREADS is a comma-separated list of thread counts (default 1); with more
+// than one, each mesh and solver is run on each count in turn, REPEATS times
+// (alternating, so that a busy machine slows them alike), each row shows the
+// fastest of the repeats, and a last table gives the speed-up of the whole
+// step and of each stage against the first count.
+//   build/tests/damBreakObstacleBench [END_TIME] [LARGEST_FACTOR] [THREADS] [REPEATS]
+//   build/tests/damBreakObstacleBench 0.4 4 1,2 3
 #include "CaseRunner.hpp"
+#include "ThreadSweep.hpp"
+
+#include "parallel/Threads.hpp"
 
 #include <algorithm>
 #include <array>
@@ -48,48 +58,72 @@ double at(const std::vector<double>& time, const std::vector<double>& value, dou
 int main(int argc, char** argv) {
     const double endTime = argc > 1 ? std::stod(argv[1]) : 0.4;
     const int largest = argc > 2 ? std::stoi(argv[2]) : 4;
+    const std::vector<int> threadCounts = benchmarks::threadList(argc > 3 ? argv[3] : "1");
+    const int repeats = argc > 4 ? std::stoi(argv[4]) : 1;
     const std::vector<double> frontTimes{0.05, 0.1, 0.2, 0.3, 0.4};
     std::printf("damBreakObstacle to t = %g s, CrankNicolson, CICSAM, 2 outer correctors, maxCourant 0.5, "
-                "maxInterfaceCourant 0.25\n\n", endTime);
-    std::printf("| cells | p_rgh | steps | us/cell/step | momentum | pressure | alpha | other | output | "
+                "maxInterfaceCourant 0.25; fastest of %d run(s) per row\n\n", endTime, repeats);
+    std::printf("| cells | p_rgh | threads | steps | us/cell/step | momentum | pressure | alpha | other | output | "
                 "p_rgh iterations | volume change |");
     for (double t : frontTimes)
         if (t <= endTime + 1e-12) std::printf(" front %g s [m] |", t);
-    std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|");
+    std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (double t : frontTimes)
         if (t <= endTime + 1e-12) std::printf("---|");
     std::printf("\n");
+    const std::vector<std::string> stages{"total", "momentum", "pressure", "alpha", "other", "output"};
+    benchmarks::SpeedUps speedUps(stages, threadCounts);
     for (int factor = 1; factor <= largest; factor *= 2) {
         for (const std::string pSolver : {"cholmod", "pcg"}) {
             auto overrides = refinement(factor);
             overrides.push_back(pSolver == "pcg" ? R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-8})"
                                                  : R"(solvers.p_rgh={"type":"cholmod"})");
             overrides.push_back("time.endTime=" + verification::exactNumber(endTime));
-            verification::TwoPhaseRun r("damBreakObstacle", overrides);
-            const auto t0 = std::chrono::steady_clock::now();
-            r.loop->run();
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            const auto stage = [&](const char* s) { return verification::stageSeconds(*r.loop, s); };
-            const double perCellStep = 1e6 / (static_cast<double>(r.mesh->nCells()) * static_cast<double>(r.loop->steps()));
-            const double other = stage("total") - stage("momentum") - stage("pressure") - stage("alpha") - stage("output");
+            std::vector<benchmarks::StageTimes> best(threadCounts.size());
+            for (int rep = 0; rep < repeats; ++rep) {
+                for (std::size_t i = 0; i < threadCounts.size(); ++i) {
+                    parallel::setThreadCount(threadCounts[i]);
+                    verification::TwoPhaseRun r("damBreakObstacle", overrides);
+                    const auto t0 = std::chrono::steady_clock::now();
+                    r.loop->run();
+                    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    const auto stage = [&](const char* s) { return verification::stageSeconds(*r.loop, s); };
+                    const double perCellStep =
+                        1e6 / (static_cast<double>(r.mesh->nCells()) * static_cast<double>(r.loop->steps()));
+                    const double other = stage("total") - stage("momentum") - stage("pressure") - stage("alpha") -
+                                         stage("output");
+                    benchmarks::StageTimes t;
+                    t.perCellStep = {wall * perCellStep, stage("momentum") * perCellStep, stage("pressure") * perCellStep,
+                                     stage("alpha") * perCellStep, other * perCellStep, stage("output") * perCellStep};
+                    t.cells = r.mesh->nCells();
+                    t.steps = r.loop->steps();
 
-            const auto history = verification::ReferenceTable::read(r.outputDir / "history" / "solver.csv");
-            const auto iterations = history.column("p_rgh iterations");
-            const auto change = history.column("water volume change");
-            double meanIterations = 0, largestChange = 0;
-            for (double i : iterations) meanIterations += i / static_cast<double>(iterations.size());
-            for (double c : change) largestChange = std::max(largestChange, std::abs(c));
-            const auto fronts = verification::ReferenceTable::read(r.outputDir / "history" / "floorFront.csv");
-
-            std::printf("| %ld | %s | %ld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1e |", static_cast<long>(r.mesh->nCells()),
-                        pSolver.c_str(), r.loop->steps(), wall * perCellStep, stage("momentum") * perCellStep,
-                        stage("pressure") * perCellStep, stage("alpha") * perCellStep, other * perCellStep,
-                        stage("output") * perCellStep, meanIterations, largestChange);
-            for (double t : frontTimes)
-                if (t <= endTime + 1e-12) std::printf(" %.4f |", at(fronts.column("t [s]"), fronts.column("front [m]"), t));
-            std::printf("\n");
+                    const auto history = verification::ReferenceTable::read(r.outputDir / "history" / "solver.csv");
+                    const auto iterations = history.column("p_rgh iterations");
+                    const auto change = history.column("water volume change");
+                    for (double it : iterations) t.iterations += it / static_cast<double>(iterations.size());
+                    for (double c : change) t.volumeChange = std::max(t.volumeChange, std::abs(c));
+                    const auto fronts = verification::ReferenceTable::read(r.outputDir / "history" / "floorFront.csv");
+                    for (double ft : frontTimes)
+                        if (ft <= endTime + 1e-12)
+                            t.extra.push_back(at(fronts.column("t [s]"), fronts.column("front [m]"), ft));
+                    best[i].keepFastest(t);
+                }
+            }
+            for (std::size_t i = 0; i < threadCounts.size(); ++i) {
+                const auto& t = best[i];
+                const auto& v = t.perCellStep;
+                std::printf("| %ld | %s | %d | %ld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1e |",
+                            static_cast<long>(t.cells), pSolver.c_str(), threadCounts[i], t.steps, v[0], v[1], v[2],
+                            v[3], v[4], v[5], t.iterations, t.volumeChange);
+                for (double x : t.extra) std::printf(" %.4f |", x);
+                std::printf("\n");
+            }
+            speedUps.add(std::to_string(best[0].cells) + " cells, " + pSolver, best);
             std::fflush(stdout);
         }
     }
+    parallel::setThreadCount(1);
+    speedUps.print();
     return 0;
 }
