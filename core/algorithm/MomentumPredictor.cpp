@@ -122,7 +122,7 @@ void MomentumPredictor::transposeViscousTerm(std::span<const double> muFace, std
     const auto& g = mesh_.geometry();
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
-    const Index nC = mesh_.nCells(), nInternal = mesh_.nInternalFaces();
+    const Index nC = mesh_.nCells();
     for (int k = 0; k < 3; ++k) {
         gradAll_[k].resize(nC);
         if (std::find(directions_.begin(), directions_.end(), k) == directions_.end())
@@ -130,12 +130,11 @@ void MomentumPredictor::transposeViscousTerm(std::span<const double> muFace, std
         else
             gradient_.gradientOf(*component_[k], gradAll_[k]);
     }
-    // (grad u)^T_f . S_f = sum_j S_j grad(u_j)_f, with grad(u_j)_f interpolated
-    // inside and the cell's on the boundary.
+    // (grad u)^T_f . S_f = sum_j S_j grad(u_j)_f times mu_f, outward from the
+    // owner, with grad(u_j)_f interpolated inside and the cell's on the boundary.
     std::fill(result.begin(), result.end(), Vec3::Zero());
-    fvm::gatherFaces(mesh_, result, [&](Index f, bool owner) -> Vec3 {
+    const auto faceTerm = [&](Index f, bool internal) -> Vec3 {
         const Vec3& S = g.Sf[f];
-        const bool internal = f < nInternal;
         Vec3 t = Vec3::Zero();
         for (int j = 0; j < 3; ++j) {
             const Vec3 gf = internal ? Vec3(g.w[f] * gradAll_[j][own[f]] + (1.0 - g.w[f]) * gradAll_[j][nei[f]])
@@ -143,8 +142,10 @@ void MomentumPredictor::transposeViscousTerm(std::span<const double> muFace, std
             t += S[j] * gf;
         }
         t *= muFace[f];
-        return owner ? t : Vec3(-t);
-    });
+        return t;
+    };
+    fvm::gatherFaces<fvm::FaceSign::outward>(mesh_, result, [&](Index f) { return faceTerm(f, true); },
+        [&](Index f) { return faceTerm(f, false); });
     // Keep the unsolved direction of a 2-D case out.
     for (int k = 0; k < 3; ++k)
         if (std::find(directions_.begin(), directions_.end(), k) == directions_.end())

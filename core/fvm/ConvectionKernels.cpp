@@ -15,14 +15,17 @@ void convectiveDivergence(const mesh::PolyMesh& mesh, std::span<const double> fl
     const auto& nei = mesh.neighbour();
     const Index nInternal = mesh.nInternalFaces();
     std::fill(div.begin(), div.begin() + mesh.nCells(), 0.0);
-    gatherFaces(mesh, div, [&](Index f, bool owner) {
-        const double F = flux[f];
-        if (f >= nInternal) return F * (F >= 0 ? phi[own[f]] : inflowValues[f - nInternal]);
-        const Index donor = F >= 0 ? own[f] : nei[f];
-        const Index acceptor = F >= 0 ? nei[f] : own[f];
-        const double phiF = phi[donor] + beta[f] * (phi[acceptor] - phi[donor]);
-        return owner ? F * phiF : -(F * phiF);
-    });
+    gatherFaces<FaceSign::outward>(mesh, div,
+        [&](Index f) {
+            const double F = flux[f];
+            const Index donor = F >= 0 ? own[f] : nei[f];
+            const Index acceptor = F >= 0 ? nei[f] : own[f];
+            return F * (phi[donor] + beta[f] * (phi[acceptor] - phi[donor]));
+        },
+        [&](Index f) {
+            const double F = flux[f];
+            return F * (F >= 0 ? phi[own[f]] : inflowValues[f - nInternal]);
+        });
 }
 
 void convectiveFaceFlux(const mesh::PolyMesh& mesh, std::span<const double> flux, std::span<const double> phi,
@@ -105,15 +108,29 @@ void ConvectionOperator::build(const mesh::PolyMesh& mesh, std::span<const doubl
     const auto toNeighbour = [&](Index f) {
         return theta * flux[f] * (flux[f] >= 0 ? beta[f] : 1.0 - beta[f]);
     };
+    parallel::forEach(mesh.nCells(), [&](Index c) { diag_[c] = V[c] / deltaT; });
+    if (parallel::runsSerially(mesh.nCells())) {
+        // One pass over the faces; the same sums as the gather below.
+        const auto& own = mesh.owner();
+        const auto& nei = mesh.neighbour();
+        for (Index f = 0; f < nInternal; ++f) {
+            const double o = toOwner(f), n = toNeighbour(f);
+            diag_[own[f]] += o;
+            coeff_[ownerSlot_[f]] = n;
+            diag_[nei[f]] -= n;
+            coeff_[neighbourSlot_[f]] = -o;
+        }
+        for (Index f = nInternal; f < mesh.nFaces(); ++f)
+            if (flux[f] > 0) diag_[own[f]] += theta * flux[f];
+        return;
+    }
     parallel::forEach(nInternal, [&](Index f) {
         coeff_[ownerSlot_[f]] = toNeighbour(f);
         coeff_[neighbourSlot_[f]] = -toOwner(f);
     });
-    parallel::forEach(mesh.nCells(), [&](Index c) { diag_[c] = V[c] / deltaT; });
-    gatherFaces(mesh, std::span<double>(diag_), [&](Index f, bool owner) {
-        if (f >= nInternal) return flux[f] > 0 ? theta * flux[f] : 0.0;
-        return owner ? toOwner(f) : -toNeighbour(f);
-    });
+    gatherFacesBySide(
+        mesh, std::span<double>(diag_), [&](Index f, bool owner) { return owner ? toOwner(f) : -toNeighbour(f); },
+        [&](Index f) { return flux[f] > 0 ? theta * flux[f] : 0.0; });
 }
 
 void ConvectionOperator::sweep(std::span<const double> rhs, std::span<double> x, int sweeps) const {

@@ -19,10 +19,13 @@ void addConvection(const mesh::PolyMesh& mesh, std::span<const double> flux, std
         eq.upper[f] += F * (1.0 - wOwn(f));
         eq.lower[f] -= F * wOwn(f);
     });
-    gatherInternalFaces(mesh, std::span<double>(eq.diag), [&](Index f, bool owner) {
-        const double F = scale * flux[f];
-        return owner ? F * wOwn(f) : -(F * (1.0 - wOwn(f)));
-    });
+    gatherFacesBySide(
+        mesh, std::span<double>(eq.diag),
+        [&](Index f, bool owner) {
+            const double F = scale * flux[f];
+            return owner ? F * wOwn(f) : -(F * (1.0 - wOwn(f)));
+        },
+        NoBoundary{});
     // Boundary faces after the internal ones, as a loop over faces adds them.
     thread_local std::vector<double> vi, vb;  // per-thread scratch: no allocation once sized
     for (Index p = 0; p < static_cast<Index>(mesh.patches().size()); ++p) {

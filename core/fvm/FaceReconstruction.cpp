@@ -31,10 +31,10 @@ void FaceReconstruction::reconstruct(std::span<const double> faceFlux, std::span
     const auto& g = mesh_.geometry();
     const Index nInternal = mesh_.nInternalFaces();
     std::fill(cellVector.begin(), cellVector.end(), Vec3::Zero());
-    gatherFaces(mesh_, cellVector, [&](Index f, bool) -> Vec3 {
-        if (f >= nInternal && skip_[f - nInternal]) return Vec3::Zero();
-        return g.Sf[f] * (faceFlux[f] / g.magSf[f]);
-    });
+    gatherFaces<FaceSign::same>(mesh_, cellVector, [&](Index f) -> Vec3 { return g.Sf[f] * (faceFlux[f] / g.magSf[f]); },
+        [&](Index f) -> Vec3 {
+            return skip_[f - nInternal] ? Vec3(Vec3::Zero()) : Vec3(g.Sf[f] * (faceFlux[f] / g.magSf[f]));
+        });
     parallel::forEach(mesh_.nCells(), [&](Index c) { cellVector[c] = inverse_[c] * cellVector[c]; });
 }
 

@@ -11,13 +11,15 @@ namespace numels::fvm {
 
 void netOutflow(const mesh::PolyMesh& mesh, std::span<const double> flux, std::span<double> div) {
     std::fill(div.begin(), div.begin() + mesh.nCells(), 0.0);
-    gatherFaces(mesh, div, [&](Index f, bool owner) { return owner ? flux[f] : -flux[f]; });
+    const auto F = [&](Index f) { return flux[f]; };
+    gatherFaces<FaceSign::outward>(mesh, div, F, F);
 }
 
 void cellCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> courant) {
     const auto& V = mesh.geometry().V;
     std::fill(courant.begin(), courant.begin() + mesh.nCells(), 0.0);
-    gatherFaces(mesh, courant, [&](Index f, bool) { return std::abs(flux[f]); });
+    const auto magF = [&](Index f) { return std::abs(flux[f]); };
+    gatherFaces<FaceSign::same>(mesh, courant, magF, magF);
     parallel::forEach(mesh.nCells(), [&](Index c) { courant[c] *= 0.5 * deltaT / V[c]; });
 }
 

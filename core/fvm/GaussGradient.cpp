@@ -13,12 +13,12 @@ void gaussGradient(const mesh::PolyMesh& mesh, std::span<const double> phi, std:
     const auto& nei = mesh.neighbour();
     const Index nInternal = mesh.nInternalFaces();
     parallel::forEach(mesh.nCells(), [&](Index c) { grad[c].setZero(); });
-    gatherFaces(mesh, grad, [&](Index f, bool owner) -> Vec3 {
-        if (f >= nInternal) return boundaryValues[f - nInternal] * g.Sf[f];
-        const double phiF = g.w[f] * phi[own[f]] + (1.0 - g.w[f]) * phi[nei[f]];
-        const Vec3 flux = phiF * g.Sf[f];
-        return owner ? flux : Vec3(-flux);
-    });
+    gatherFaces<FaceSign::outward>(mesh, grad,
+        [&](Index f) -> Vec3 {
+            const double phiF = g.w[f] * phi[own[f]] + (1.0 - g.w[f]) * phi[nei[f]];
+            return phiF * g.Sf[f];
+        },
+        [&](Index f) -> Vec3 { return boundaryValues[f - nInternal] * g.Sf[f]; });
     parallel::forEach(mesh.nCells(), [&](Index c) { grad[c] /= g.V[c]; });
 }
 

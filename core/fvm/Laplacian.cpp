@@ -82,7 +82,8 @@ void Laplacian::assembleImplicit(std::span<const double> gamma, const fields::Ce
         eq.upper[f] -= c;
         eq.lower[f] -= c;
     });
-    gatherInternalFaces(mesh_, std::span<double>(eq.diag), [&](Index f, bool) { return scale * gamma[f] * a[f]; });
+    gatherInternalFaces<FaceSign::same>(mesh_, std::span<double>(eq.diag),
+                        [&](Index f) { return scale * gamma[f] * a[f]; });
     forEachBoundaryGradient(phi, [&](Index f, double gi, double gb) {
         // -F_b = -gamma |S_f| (gi phi_P + gb): gi to the diagonal, gb to the right-hand side.
         const double c = scale * gamma[f] * g.magSf[f];
@@ -98,10 +99,8 @@ void Laplacian::addCorrection(std::span<const double> gamma, const fields::CellF
     const auto& own = mesh_.owner();
     // The explicit flux leaves the owner and enters the neighbour; -F on the
     // left-hand side is +F on the right.
-    gatherInternalFaces(mesh_, source, [&](Index f, bool owner) {
-        const double F = scale * correctionFlux(gamma, gradPhi, f);
-        return owner ? F : -F;
-    });
+    gatherInternalFaces<FaceSign::outward>(mesh_, source,
+                        [&](Index f) { return scale * correctionFlux(gamma, gradPhi, f); });
     forEachBoundaryCorrectionFlux(gamma, phi, gradPhi, [&](Index f, double flux) { source[own[f]] += scale * flux; });
 }
 

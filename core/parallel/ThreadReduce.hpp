@@ -38,13 +38,18 @@ inline double reduce(Index n, double identity, Term&& term, Combine&& combine) {
     const Index size = chunkSize(n);
     const Index nChunks = (n + size - 1) / size;
     std::array<double, maxChunks> partial;
-    const int threads = threadCount();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n >= grain)
-    for (Index k = 0; k < nChunks; ++k) {
+    const auto chunk = [&](Index k) {
         double acc = identity;
         const Index end = std::min(n, (k + 1) * size);
         for (Index i = k * size; i < end; ++i) acc = combine(acc, term(i));
         partial[k] = acc;
+    };
+    if (runsSerially(n)) {
+        for (Index k = 0; k < nChunks; ++k) chunk(k);
+    } else {
+        const int threads = threadCount();
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (Index k = 0; k < nChunks; ++k) chunk(k);
     }
     double acc = identity;
     for (Index k = 0; k < nChunks; ++k) acc = combine(acc, partial[k]);

@@ -22,9 +22,16 @@ NUMELS_API int threadCount();
 /// Loops shorter than this run serially.
 inline constexpr Index grain = 4096;
 
+/// True when a loop of n items runs on the calling thread alone.
+inline bool runsSerially(Index n) { return n < grain || threadCount() == 1; }
+
 template <class Body> inline void forEach(Index n, Body&& body) {
+    if (runsSerially(n)) {
+        for (Index i = 0; i < n; ++i) body(i);  // a plain loop, as the compiler best optimises it
+        return;
+    }
     const int threads = threadCount();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n >= grain)
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (Index i = 0; i < n; ++i) body(i);
 }
 

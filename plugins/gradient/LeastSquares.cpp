@@ -71,11 +71,13 @@ void LeastSquares::gradient(std::span<const double> phi, std::span<const double>
     const Index nInternal = mesh_.nInternalFaces();
     parallel::forEach(mesh_.nCells(), [&](Index c) { grad[c].setZero(); });
     // Empty faces have zero vectors: their values never enter.
-    fvm::gatherFaces(mesh_, grad, [&](Index f, bool owner) -> Vec3 {
-        if (f >= nInternal) return (boundaryValues[f - nInternal] - phi[own[f]]) * ownerVectors_[f];
-        const double jump = phi[nei[f]] - phi[own[f]];
-        return jump * (owner ? ownerVectors_[f] : neighbourVectors_[f]);
-    });
+    fvm::gatherFacesBySide(
+        mesh_, grad,
+        [&](Index f, bool owner) -> Vec3 {
+            const double jump = phi[nei[f]] - phi[own[f]];
+            return jump * (owner ? ownerVectors_[f] : neighbourVectors_[f]);
+        },
+        [&](Index f) -> Vec3 { return (boundaryValues[f - nInternal] - phi[own[f]]) * ownerVectors_[f]; });
 }
 
 namespace {
