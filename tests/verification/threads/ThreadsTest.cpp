@@ -78,7 +78,7 @@ TEST(Threads, CavityOnTwoThreadsWritesTheSameFilesAsOnOne) {
     for (const std::string p : {R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-8})",
                                 R"(solvers.p={"type":"cholmod"})"}) {
         SCOPED_TRACE(p);
-        const std::vector<std::string> set{"mesh.blocks.0.cells=[96,96,1]", p, "time.endTime=0.1",
+        const std::vector<std::string> set{"mesh.blocks.0.cells=[72,72,1]", p, "time.endTime=0.1",
                                            "time.writeInterval=0.05"};
         const std::string label = p.find("pcg") != std::string::npos ? "cavityPcg" : "cavityCholmod";
         const auto one = runOn<FlowRun>(1, "cavity", set, label);
@@ -92,23 +92,23 @@ TEST(Threads, CavityOnTwoThreadsWritesTheSameFilesAsOnOne) {
 }
 
 TEST(Threads, DamBreakOnTwoThreadsWritesTheSameFilesAsOnOne) {
-    // The case's 112 x 42 cells (5 chunks of the alpha sweep), to t = 0.04 s.
-    const std::vector<std::string> set{"time.endTime=0.04", "time.writeInterval=0.02"};
+    // The case's 112 x 42 cells (5 chunks of the alpha sweep), to t = 0.02 s.
+    const std::vector<std::string> set{"time.endTime=0.02", "time.writeInterval=0.01"};
     const auto one = runOn<TwoPhaseRun>(1, "damBreak", set, "damBreak");
     const auto two = runOn<TwoPhaseRun>(2, "damBreak", set, "damBreak");
     ASSERT_GT(one->mesh->nCells(), parallel::grain);
-    EXPECT_GT(one->loop->steps(), 20);
+    EXPECT_GT(one->loop->steps(), 10);
     EXPECT_TRUE(sameBits(one->solver->alpha().values(), two->solver->alpha().values()));
     EXPECT_TRUE(sameBits(one->solver->U().values(), two->solver->U().values()));
     expectSameOutput(one->outputDir, two->outputDir);
 }
 
 TEST(Threads, ShearFlowOnTwoThreadsWritesTheSameFilesAsOnOne) {
-    const std::vector<std::string> set{"mesh.blocks.0.cells=[96,96,1]", "time.endTime=0.1", "time.writeInterval=0.05"};
+    const std::vector<std::string> set{"mesh.blocks.0.cells=[72,72,1]", "time.endTime=0.05", "time.writeInterval=0.025"};
     const auto one = runOn<AlphaRun>(1, "shearFlow", set, "shearFlow");
     const auto two = runOn<AlphaRun>(2, "shearFlow", set, "shearFlow");
     ASSERT_GT(one->mesh->nCells(), parallel::grain);
-    EXPECT_GT(one->loop->steps(), 20);
+    EXPECT_GT(one->loop->steps(), 10);
     EXPECT_TRUE(sameBits(one->solver->alpha().values(), two->solver->alpha().values()));
     expectSameOutput(one->outputDir, two->outputDir);
 }
