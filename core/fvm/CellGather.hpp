@@ -30,25 +30,14 @@ enum class FaceSign {
     same      ///< the neighbour takes +term
 };
 
-/// out[c] += (sign of c) internal(f) over the internal faces f of c, then
-/// += boundary(f) over its boundary faces, in increasing face order; the
-/// cells in parallel.
+namespace detail {
+// The threaded gathers, out of line: the serial scatters of the callers stay small, tight loops.
 template <FaceSign sign, class T, class Internal, class Boundary>
-inline void gatherFaces(const mesh::PolyMesh& mesh, std::span<T> out, Internal&& internal, Boundary&& boundary) {
+[[gnu::noinline]] void gatherFacesThreaded(const mesh::PolyMesh& mesh, std::span<T> out, Internal& internal,
+                                           Boundary& boundary) {
     const auto& own = mesh.owner();
     const Index nInternal = mesh.nInternalFaces();
     constexpr bool outward = sign == FaceSign::outward;
-    if (parallel::runsSerially(mesh.nCells())) {
-        const auto& nei = mesh.neighbour();
-        for (Index f = 0; f < nInternal; ++f) {
-            const T t = internal(f);
-            out[own[f]] += t;
-            if constexpr (outward) out[nei[f]] -= t;
-            else out[nei[f]] += t;
-        }
-        for (Index f = nInternal; f < mesh.nFaces(); ++f) out[own[f]] += boundary(f);
-        return;
-    }
     const auto& offsets = mesh.cellFaces().offsets();
     const auto& items = mesh.cellFaces().items();
     parallel::forEach(mesh.nCells(), [&](Index c) {
@@ -62,6 +51,25 @@ inline void gatherFaces(const mesh::PolyMesh& mesh, std::span<T> out, Internal&&
         for (; k < offsets[c + 1]; ++k) acc += boundary(items[k]);
         out[c] = acc;
     });
+}
+}  // namespace detail
+
+/// out[c] += (sign of c) internal(f) over the internal faces f of c, then
+/// += boundary(f) over its boundary faces, in increasing face order; the
+/// cells in parallel.
+template <FaceSign sign, class T, class Internal, class Boundary>
+inline void gatherFaces(const mesh::PolyMesh& mesh, std::span<T> out, Internal&& internal, Boundary&& boundary) {
+    if (!parallel::runsSerially(mesh.nCells())) return detail::gatherFacesThreaded<sign>(mesh, out, internal, boundary);
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const Index nInternal = mesh.nInternalFaces();
+    for (Index f = 0; f < nInternal; ++f) {
+        const T t = internal(f);
+        out[own[f]] += t;
+        if constexpr (sign == FaceSign::outward) out[nei[f]] -= t;
+        else out[nei[f]] += t;
+    }
+    for (Index f = nInternal; f < mesh.nFaces(); ++f) out[own[f]] += boundary(f);
 }
 
 /// As gatherFaces over the internal faces only (a kernel adds its boundary
