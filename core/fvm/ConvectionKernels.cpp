@@ -145,7 +145,7 @@ void ConvectionOperator::sweep(std::span<const double> rhs, std::span<double> x,
     // down. One chunk (a mesh of at most sweepChunk cells) is the plain
     // lexicographic symmetric Gauss-Seidel.
     const int threads = parallel::threadCount();
-#pragma omp parallel num_threads(threads) if (threads > 1 && chunks_.size() > 1)
+#pragma omp parallel num_threads(threads) if (!parallel::runsSerially(n) && chunks_.size() > 1)
     for (int s = 0; s < sweeps; ++s) {
         for (int colour = 0; colour < nColours; ++colour) {
 #pragma omp for schedule(static)

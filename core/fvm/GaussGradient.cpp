@@ -9,16 +9,22 @@ namespace numels::fvm {
 void gaussGradient(const mesh::PolyMesh& mesh, std::span<const double> phi, std::span<const double> boundaryValues,
                    std::span<Vec3> grad) {
     const auto& g = mesh.geometry();
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
+    // Raw pointers, captured by value: the loops then keep them in registers.
+    const Index* own = mesh.owner().data();
+    const Index* nei = mesh.neighbour().data();
+    const double* w = g.w.data();
+    const Vec3* Sf = g.Sf.data();
+    const double* phiC = phi.data();
+    const double* phiB = boundaryValues.data();
     const Index nInternal = mesh.nInternalFaces();
     parallel::forEach(mesh.nCells(), [&](Index c) { grad[c].setZero(); });
-    gatherFaces<FaceSign::outward>(mesh, grad,
-        [&](Index f) -> Vec3 {
-            const double phiF = g.w[f] * phi[own[f]] + (1.0 - g.w[f]) * phi[nei[f]];
-            return phiF * g.Sf[f];
+    gatherFaces<FaceSign::outward>(
+        mesh, grad,
+        [=](Index f) -> Vec3 {
+            const double phiF = w[f] * phiC[own[f]] + (1.0 - w[f]) * phiC[nei[f]];
+            return phiF * Sf[f];
         },
-        [&](Index f) -> Vec3 { return boundaryValues[f - nInternal] * g.Sf[f]; });
+        [=](Index f) -> Vec3 { return phiB[f - nInternal] * Sf[f]; });
     parallel::forEach(mesh.nCells(), [&](Index c) { grad[c] /= g.V[c]; });
 }
 

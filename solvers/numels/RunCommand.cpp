@@ -9,6 +9,7 @@
 #include "mesh/MeshQuality.hpp"
 #include "parallel/Threads.hpp"
 
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <string>
@@ -55,10 +56,13 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
     std::string version = versionText();
     if (!version.empty() && version.back() == '\n') version.pop_back();
-    const std::vector<std::string> header{version, "command: " + args.commandLine,
-                                          "case: " + std::filesystem::absolute(c.dir()).string(),
-                                          std::string("date: ") + date,
-                                          "threads: " + std::to_string(parallel::threadCount())};
+    std::vector<std::string> header{version, "command: " + args.commandLine,
+                                    "case: " + std::filesystem::absolute(c.dir()).string(), std::string("date: ") + date,
+                                    "threads: " + std::to_string(parallel::threadCount())};
+    if (parallel::threadCount() > 1) {
+        const char* policy = std::getenv("OMP_WAIT_POLICY");
+        header.push_back(std::string("OMP_WAIT_POLICY: ") + (policy ? policy : "(OpenMP's default)"));
+    }
     try {
         loop.run(header);
     } catch (const algorithm::StopRequested&) {
