@@ -1,6 +1,7 @@
 #include "BiCgStab.hpp"
 
 #include "linear/VectorOps.hpp"
+#include "parallel/Threads.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
@@ -34,7 +35,7 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
     rows_.exchange(x);
     A.multiply(x, y_);
     const double normFactor = A.normFactor(b, x, y_);
-    for (std::size_t i = 0; i < m; ++i) r_[i] = b[i] - y_[i];
+    parallel::forEach(static_cast<Index>(m), [&](Index i) { r_[i] = b[i] - y_[i]; });
     stats.initialResidual = rows_.sumMag(r_) / normFactor;
     stats.finalResidual = stats.initialResidual;
     checkFinite("bicgstab", stats.initialResidual);
@@ -62,7 +63,7 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
         } else {
             if (omega == 0.0) breakdown("omega");
             const double beta = (rho / rhoOld) * (alpha / omega);
-            for (std::size_t i = 0; i < m; ++i) p_[i] = r_[i] + beta * (p_[i] - omega * Ay_[i]);
+            parallel::forEach(static_cast<Index>(m), [&](Index i) { p_[i] = r_[i] + beta * (p_[i] - omega * Ay_[i]); });
         }
         preconditioner_->apply(owned(p_), owned(y_));
         rows_.exchange(y_);
@@ -70,13 +71,13 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
         const double r0Ay = rows_.dot(r0_, Ay_);
         if (r0Ay == 0.0) breakdown("r0.Ay");
         alpha = rho / r0Ay;
-        for (std::size_t i = 0; i < m; ++i) s_[i] = r_[i] - alpha * Ay_[i];
+        parallel::forEach(static_cast<Index>(m), [&](Index i) { s_[i] = r_[i] - alpha * Ay_[i]; });
         stats.finalResidual = rows_.sumMag(s_) / normFactor;
         checkFinite("bicgstab", stats.finalResidual);
         // Half-step convergence: x + alpha y already solves it.
         if (control_.converged(stats.initialResidual, stats.finalResidual) &&
             stats.iterations + 1 >= control_.minIter()) {
-            for (std::size_t i = 0; i < m; ++i) x[i] += alpha * y_[i];
+            parallel::forEach(static_cast<Index>(m), [&](Index i) { x[i] += alpha * y_[i]; });
             ++stats.iterations;
             break;
         }
@@ -87,10 +88,10 @@ SolveStats BiCgStab::solve(const CsrMatrix& A, std::span<const double> b, std::s
         // t = 0 with s != 0 would need A z = 0 for z = M^-1 s != 0: singular.
         if (tt == 0.0) breakdown("t.t");
         omega = rows_.dot(t_, s_) / tt;
-        for (std::size_t i = 0; i < m; ++i) {
+        parallel::forEach(static_cast<Index>(m), [&](Index i) {
             x[i] += alpha * y_[i] + omega * z_[i];
             r_[i] = s_[i] - omega * t_[i];
-        }
+        });
         stats.finalResidual = rows_.sumMag(r_) / normFactor;
         checkFinite("bicgstab", stats.finalResidual);
     } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));

@@ -3,6 +3,7 @@
 #include "AmgPreconditioner.hpp"
 #include "InputError.hpp"
 #include "linear/VectorOps.hpp"
+#include "parallel/Threads.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
@@ -53,7 +54,7 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
     rows_.exchange(x);
     A.multiply(x, w_);
     const double normFactor = A.normFactor(b, x, w_);
-    for (std::size_t i = 0; i < m; ++i) r_[i] = b[i] - w_[i];
+    parallel::forEach(static_cast<Index>(m), [&](Index i) { r_[i] = b[i] - w_[i]; });
     stats.initialResidual = rows_.sumMag(r_) / normFactor;
     stats.finalResidual = stats.initialResidual;
     checkFinite("pcg", stats.initialResidual);
@@ -76,10 +77,10 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
                 preconditioner_->apply(rows_.owned(std::span<const double>(r_)), rows_.owned(std::span<double>(w_)));
                 wr = rows_.dot(w_, r_);
                 if (stats.iterations == 0) {
-                    for (std::size_t i = 0; i < m; ++i) p_[i] = w_[i];
+                    parallel::forEach(static_cast<Index>(m), [&](Index i) { p_[i] = w_[i]; });
                 } else {
                     const double beta = wr / wrOld;
-                    for (std::size_t i = 0; i < m; ++i) p_[i] = w_[i] + beta * p_[i];
+                    parallel::forEach(static_cast<Index>(m), [&](Index i) { p_[i] = w_[i] + beta * p_[i]; });
                 }
                 rows_.exchange(p_);
                 A.multiply(p_, w_);
@@ -94,10 +95,10 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
                                     ": the matrix is not positive definite (use bicgstab for a non-symmetric one)");
                 }
                 const double alpha = wr / wp;
-                for (std::size_t i = 0; i < m; ++i) {
+                parallel::forEach(static_cast<Index>(m), [&](Index i) {
                     x[i] += alpha * p_[i];
                     r_[i] -= alpha * w_[i];
-                }
+                });
                 stats.finalResidual = rows_.sumMag(r_) / normFactor;
                 checkFinite("pcg", stats.finalResidual);
             } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));

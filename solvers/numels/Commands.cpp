@@ -19,9 +19,10 @@ namespace {
 
 constexpr const char* usage =
     "usage:\n"
-    "  numels run CASE [--set KEY=VALUE]... [--restart]\n"
+    "  numels run CASE [--set KEY=VALUE]... [--restart] [--threads N]\n"
     "                                          run a case (VALUE is JSON; KEY like mesh.blocks.0.cells);\n"
-    "                                          --restart continues from CASE/checkpoint\n"
+    "                                          --restart continues from CASE/checkpoint;\n"
+    "                                          --threads N runs the loops on N threads (default 1)\n"
     "  numels check CASE [--set KEY=VALUE]... [--ranks N]\n"
     "                                          read and validate everything, print mesh quality; solve nothing;\n"
     "                                          --ranks N also shows the decomposition for N ranks\n"
@@ -30,6 +31,22 @@ constexpr const char* usage =
     "  numels --version                        the version and git revision\n"
     "Plugins: the built-in folder, then every folder in NUMELS_PLUGIN_PATH (colon-separated),\n"
     "then the case's \"plugins\".\n";
+
+// --threads N: a whole number of at least 1; anything else is an input error.
+// The count of `--threads N` or `--ranks N`: a whole number from 1 to `most`.
+int countArgument(const std::string& option, const std::string& what, const std::string& text, long most) {
+    std::size_t used = 0;
+    long n = 0;
+    try {
+        n = std::stol(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || n < 1 || n > most)
+        throw InputError(option + ": expected a whole number of " + what + " >= 1 (e.g. " + option + " 2), found \"" +
+                         text + "\"");
+    return static_cast<int>(n);
+}
 
 CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std::string& command) {
     CaseArguments a;
@@ -43,18 +60,12 @@ CaseArguments parseCaseArguments(const std::vector<std::string>& args, const std
         } else if (s == "--restart" && command == "run") {
             a.restart = true;
         } else if (s == "--ranks" && command == "check") {
-            if (i + 1 >= args.size()) throw InputError("--ranks needs a number of ranks\n" + std::string(usage));
-            const std::string& n = args[++i];
-            std::size_t used = 0;
-            int ranks = 0;
-            try {
-                ranks = std::stoi(n, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used != n.size() || ranks < 1)
-                throw InputError("--ranks: expected a whole number of ranks >= 1, found \"" + n + "\"");
-            a.ranks = ranks;
+            if (i + 1 >= args.size()) throw InputError("--ranks needs a number of ranks N >= 1\n" + std::string(usage));
+            a.ranks = countArgument("--ranks", "ranks", args[++i], 1000000);
+        } else if ((s == "--threads" || s.rfind("--threads=", 0) == 0) && command == "run") {
+            if (s == "--threads" && i + 1 >= args.size())
+                throw InputError("--threads needs a number of threads N >= 1\n" + std::string(usage));
+            a.threads = countArgument("--threads", "threads", s == "--threads" ? args[++i] : s.substr(10), 4096);
         } else if (s.rfind("--", 0) == 0) {
             throw InputError("unknown option " + s + " for " + command + "\n" + usage);
         } else if (a.casePath.empty()) {

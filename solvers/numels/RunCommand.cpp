@@ -10,9 +10,12 @@
 #include "parallel/Communicator.hpp"
 #include "parallel/Decomposition.hpp"
 #include "parallel/DecompositionReport.hpp"
+#include "parallel/Threads.hpp"
 
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
+#include <string>
 
 namespace numels::cli {
 
@@ -54,6 +57,7 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
                        " MPI ranks, but numels does not run a case distributed yet (the decomposition, local meshes, "
                        "halo exchange and the pcg and bicgstab solvers are in; the time loop is not wired to them); "
                        "run on one process");
+    parallel::setThreadCount(args.threads);
     const algorithm::Case c(args.casePath, args.overrides, loader);
     const auto mesh = checkedMesh(c, false);
     io::Log log;
@@ -65,9 +69,13 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
     std::string version = versionText();
     if (!version.empty() && version.back() == '\n') version.pop_back();
-    const std::vector<std::string> header{version, "command: " + args.commandLine,
-                                          "case: " + std::filesystem::absolute(c.dir()).string(),
-                                          std::string("date: ") + date, "threads: 1"};
+    std::vector<std::string> header{version, "command: " + args.commandLine,
+                                    "case: " + std::filesystem::absolute(c.dir()).string(), std::string("date: ") + date,
+                                    "threads: " + std::to_string(parallel::threadCount())};
+    if (parallel::threadCount() > 1) {
+        const char* policy = std::getenv("OMP_WAIT_POLICY");
+        header.push_back(std::string("OMP_WAIT_POLICY: ") + (policy ? policy : "(OpenMP's default)"));
+    }
     try {
         loop.run(header);
     } catch (const algorithm::StopRequested&) {

@@ -13,6 +13,7 @@ struct CaseArguments {
     std::vector<std::string> overrides;
     bool restart = false;  ///< run: continue from CASE/checkpoint
     int ranks = 0;         ///< check: also report the decomposition for this many ranks (0: no)
+    int threads = 1;       ///< run: threads of the cell and face loops (--threads N)
     std::string commandLine;  ///< as typed, for the log's header
 };
 

@@ -183,7 +183,7 @@ numels_error_test(prghPressureOnTheWrongField "prghPressure sets p_rgh from a pr
 add_test(NAME errors.checkRanksReportsTheDecomposition COMMAND ${expectSuccess}
          "Decomposition for 3 ranks \\(simple\\):" ${numels} check ${base} --ranks 3 --set decomposition="simple")
 set_tests_properties(errors.checkRanksReportsTheDecomposition PROPERTIES LABELS "errors;quick")
-numels_error_test(checkRanksNotANumber "--ranks: expected a whole number of ranks >= 1, found \"two\""
+numels_error_test(checkRanksNotANumber "--ranks: expected a whole number of ranks >= 1 .*found \"two\""
                   check ${base} --ranks two)
 numels_error_test(checkRanksMoreThanCells "decomposition: rank [0-9]+ of 100000 owns no cells"
                   check ${base} --ranks 100000 --set decomposition="simple")
@@ -191,3 +191,14 @@ numels_error_test(misspeltDecomposition "unknown decomposition \"Metis\"; did yo
                   check ${base} --set decomposition="Metis")
 numels_error_test(simpleSlabsNotTheRanks "decomposition.n: 2 x 2 x 1 slabs for 3 ranks"
                   check ${base} --ranks 3 --set decomposition={"type":"simple","n":[2,2,1]})
+# numels run --threads N: a whole number of at least 1, rejected before the case is read.
+numels_error_test(threadsZero "--threads: expected a whole number of threads >= 1 \\(e.g. --threads 2\\), found \"0\""
+                  run ${base} --threads 0)
+numels_error_test(threadsNegative "--threads: expected a whole number of threads >= 1 .*found \"-2\"" run ${base} --threads=-2)
+numels_error_test(threadsNotANumber "--threads: expected a whole number of threads >= 1 .*found \"two\"" run ${base} --threads two)
+numels_error_test(threadsFraction "--threads: expected a whole number of threads >= 1 .*found \"1.5\"" run ${base} --threads 1.5)
+numels_error_test(threadsWithoutNumber "--threads needs a number of threads N >= 1" run ${base} --threads)
+numels_error_test(threadsOnlyForRun "unknown option --threads for check" check ${base} --threads 2)
+add_test(NAME errors.runHelpSaysThreads COMMAND ${expectSuccess} "--threads N +run the cell and face loops on N threads"
+         ${numels} run --help)
+set_tests_properties(errors.runHelpSaysThreads PROPERTIES LABELS "errors;quick")
