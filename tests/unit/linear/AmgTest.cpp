@@ -229,22 +229,28 @@ TEST(Amg, ClosedDomainSemidefiniteMatrixWithConsistentRightHandSide) {
     }
 }
 
+// amg and pcg+AMG on p's matrix and source both throw a RunError naming
+// `equation` and saying `phrase`.
+void expectRunErrorFromBoth(const Problem& p, const std::string& equation, const std::string& phrase) {
+    for (const auto& settings : {amgSolver, pcgAmg}) {
+        SCOPED_TRACE(settings.dump());
+        std::vector<double> x = p.zeros();
+        try {
+            testing::makeSolver(settings, equation)->solve(p.A, p.eq.source, x);
+            ADD_FAILURE() << "expected a RunError";
+        } catch (const RunError& e) {
+            EXPECT_THAT(e.what(), HasSubstr(equation));
+            EXPECT_THAT(e.what(), HasSubstr(phrase));
+        }
+    }
+}
+
 TEST(Amg, IndefiniteMatrixIsARunErrorNamingTheEquation) {
     Problem p = poisson3D(6);
     // A positive diagonal that no longer dominates: indefinite.
     for (double& d : p.eq.diag) d *= 0.2;
     p.A.fill(p.eq);
-    for (const auto& settings : {amgSolver, pcgAmg}) {
-        SCOPED_TRACE(settings.dump());
-        std::vector<double> x = p.zeros();
-        try {
-            testing::makeSolver(settings, "pCorr")->solve(p.A, p.eq.source, x);
-            ADD_FAILURE() << "expected a RunError";
-        } catch (const RunError& e) {
-            EXPECT_THAT(e.what(), HasSubstr("pCorr"));
-            EXPECT_THAT(e.what(), HasSubstr("positive definite"));
-        }
-    }
+    expectRunErrorFromBoth(p, "pCorr", "positive definite");
 }
 
 TEST(Amg, NegativeDiagonalOrNanIsARunError) {
@@ -252,17 +258,7 @@ TEST(Amg, NegativeDiagonalOrNanIsARunError) {
     fvm::LduSystem bad = p.eq;
     bad.diag[5] = -bad.diag[5];
     p.A.fill(bad);
-    for (const auto& settings : {amgSolver, pcgAmg}) {
-        SCOPED_TRACE(settings.dump());
-        std::vector<double> x = p.zeros();
-        try {
-            testing::makeSolver(settings, "p_rgh")->solve(p.A, p.eq.source, x);
-            ADD_FAILURE() << "expected a RunError";
-        } catch (const RunError& e) {
-            EXPECT_THAT(e.what(), HasSubstr("p_rgh"));
-            EXPECT_THAT(e.what(), HasSubstr("row 5"));
-        }
-    }
+    expectRunErrorFromBoth(p, "p_rgh", "row 5");
     p.A.fill(p.eq);
     std::vector<double> b = p.eq.source;
     b[3] = std::nan("");
