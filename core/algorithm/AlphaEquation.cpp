@@ -7,7 +7,7 @@
 #include "fvm/GaussGradient.hpp"
 #include "fvm/VofScheme.hpp"
 #include "mesh/PolyMesh.hpp"
-#include "parallel/ThreadReduce.hpp"
+#include "parallel/MeshReduce.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -46,7 +46,7 @@ ParamSpec AlphaEquation::parameters(int weightUpdates) {
 
 AlphaEquation::AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<fvm::FaceInterpolation> scheme,
                              double theta, const Dict& settings)
-    : alpha_(alpha), mesh_(alpha.mesh()), scheme_(std::move(scheme)), theta_(theta) {
+    : alpha_(alpha), mesh_(alpha.mesh()), scheme_(std::move(scheme)), theta_(theta), halo_(alpha.mesh()) {
     tolerance_ = settings.get<double>("tolerance");
     maxIterations_ = settings.get<int>("maxIterations");
     sweeps_ = settings.get<int>("sweeps");
@@ -119,7 +119,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
     residual_ = 0;
     alphaIter_ = alphaOld_;
     if (theta_ > 0.0) {
-        const double scale = parallel::sum(nC, [&](Index c) { return V[c] / deltaT; });
+        const double scale = parallel::sumOverCells(mesh_, [&](Index c) { return V[c] / deltaT; });
         for (int k = 0;; ++k) {
             // The first iterations follow the weights; then they are frozen, so the
             // last iterations converge on a linear problem (the NVD switches
@@ -131,7 +131,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
                 residualCells_[c] = -(V[c] * (alphaIter_[c] - alphaOld_[c]) / deltaT + theta_ * divNew_[c] +
                                       (1.0 - theta_) * divOld_[c]);
             });
-            residual_ = parallel::sum(nC, [&](Index c) { return std::abs(residualCells_[c]); }) / scale;
+            residual_ = parallel::sumOverCells(mesh_, [&](Index c) { return std::abs(residualCells_[c]); }) / scale;
             if (k == 0) stats_.initialResidual = residual_;
             if (residual_ < tolerance_ || k == maxIterations_) {
                 updateSeconds_ += seconds(t1, Clock::now());
@@ -142,6 +142,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
             std::fill(delta_.begin(), delta_.end(), 0.0);
             jacobian_.sweep(residualCells_, delta_, sweeps_);
             parallel::forEach(nC, [&](Index c) { alphaIter_[c] += delta_[c]; });
+            halo_.update(alphaIter_);  // the sweep relaxed the owned cells only
             ++iterations_;
             updateSeconds_ += seconds(t1, Clock::now());
         }
@@ -158,6 +159,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
     parallel::forEach(nF, [&](Index f) { alphaFlux_[f] = theta_ * alphaFlux_[f] + (1.0 - theta_) * faceFluxOld_[f]; });
     fvm::netOutflow(mesh_, alphaFlux_, div_);
     parallel::forEach(nC, [&](Index c) { alpha_[c] = alphaOld_[c] - deltaT / V[c] * div_[c]; });
+    halo_.update(alpha_.values());  // the outer ghost layer's face fluxes are not its owner's
     alpha_.correctBoundary();
     updateSeconds_ += seconds(t2, Clock::now());
 }

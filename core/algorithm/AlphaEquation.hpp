@@ -18,6 +18,7 @@
 #include "fvm/ConvectionKernels.hpp"
 #include "fvm/FaceInterpolation.hpp"
 #include "linear/LinearSolver.hpp"
+#include "parallel/HaloExchange.hpp"
 
 #include <memory>
 #include <vector>
@@ -76,6 +77,7 @@ private:
     std::vector<double> inflowOld_, inflow_, boundary_, alphaFlux_, div_;
     std::vector<Vec3> grad_;
     fvm::ConvectionOperator jacobian_;
+    parallel::HaloExchange halo_;
     int iterations_ = 0;
     double residual_ = 0;
     linear::SolveStats stats_{};

@@ -12,6 +12,9 @@
 #include "fvm/PrescribedFlux.hpp"
 #include "fvm/VofScheme.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/CollectiveError.hpp"
+#include "parallel/GlobalCells.hpp"
+#include "parallel/MeshReduce.hpp"
 #include "registry/Registrar.hpp"
 #include "time/TimeControl.hpp"
 
@@ -93,7 +96,7 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
 
     context.state.add("alpha", alpha_.values());
     context.state.add("alpha0", std::span<double>(alpha0_), SavedState::Kind::fixed);
-    context.state.add("phi", std::span<double>(flux_));
+    context.state.addFaceFlux("phi", flux_);
 }
 
 void AlphaTransport::stateRestored(double t) {
@@ -118,21 +121,25 @@ double AlphaTransport::flowPass(int) {
 void AlphaTransport::transport(double, double deltaT) { equation_->solve(flux_, deltaT); }
 
 void AlphaTransport::finishStep(double) {
-    volume_ = 0;
     minAlpha_ = 1e300;
     maxAlpha_ = -1e300;
-    for (Index c = 0; c < mesh_.nCells(); ++c) {
+    std::string found;
+    for (Index c = 0; c < mesh_.nOwnedCells() && found.empty(); ++c) {
         if (!std::isfinite(alpha_[c])) {
             const Vec3& x = mesh_.geometry().C[c];
             char where[160];
             std::snprintf(where, sizeof(where), "alpha is not finite in cell %ld at (%.6g, %.6g, %.6g)",
-                          static_cast<long>(c), x.x(), x.y(), x.z());
-            throw RunError(where);
+                          static_cast<long>(parallel::globalCellIndex(mesh_, c)), x.x(), x.y(), x.z());
+            found = where;
         }
-        volume_ += alpha_[c] * mesh_.geometry().V[c];
         minAlpha_ = std::min(minAlpha_, alpha_[c]);
         maxAlpha_ = std::max(maxAlpha_, alpha_[c]);
     }
+    const auto& comm = mesh_.communicator();
+    parallel::throwIfAny<RunError>(comm, found);
+    minAlpha_ = comm.min(minAlpha_);
+    maxAlpha_ = comm.max(maxAlpha_);
+    volume_ = parallel::sumOverCells(mesh_, [&](Index c) { return alpha_[c] * mesh_.geometry().V[c]; });
 }
 
 std::vector<io::CellArray> AlphaTransport::fieldArrays(const std::vector<std::string>& names) {
@@ -172,7 +179,7 @@ std::string AlphaTransport::progress() const {
 }
 
 std::string AlphaTransport::summary() const {
-    return "alphaTransport: " + std::to_string(mesh_.nCells()) + " cells, scheme " + schemeName_ + ", theta " +
+    return "alphaTransport: " + std::to_string(parallel::nGlobalCells(mesh_)) + " cells, scheme " + schemeName_ + ", theta " +
            std::to_string(equation_->theta());
 }
 

@@ -8,7 +8,9 @@
 #include "fvm/FluxSums.hpp"
 #include "fvm/NonOrthogonalCorrection.hpp"
 #include "mesh/PolyMesh.hpp"
-#include "parallel/ThreadReduce.hpp"
+#include "parallel/CollectiveError.hpp"
+#include "parallel/GlobalCells.hpp"
+#include "parallel/MeshReduce.hpp"
 #include "registry/Registrar.hpp"
 #include "time/TimeControl.hpp"
 
@@ -81,15 +83,15 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
     laplacian_ = std::make_unique<fvm::Laplacian>(mesh_, fvm::readNonOrthogonalCorrection(schemes), *gradient_);
 
     const Dict solvers = c.section("solvers").validated(solverParameters(), "solvers");
-    auto solverU = registry::Registry<linear::LinearSolver>::instance().create({"U"}, solvers.sub("U"));
-    auto solverP = registry::Registry<linear::LinearSolver>::instance().create({"p"}, solvers.sub("p"));
+    auto solverU = linear::makeLinearSolver("U", solvers.sub("U"), mesh_);
+    auto solverP = linear::makeLinearSolver("p", solvers.sub("p"), mesh_);
     outer_ = OuterCorrectors::fromSolvers(solvers);
     const int nNonOrth = solvers.get<int>("nNonOrthogonalCorrectors");
     const int pRefCell = solvers.get<int>("pRefCell");
     steadyTolerance_ = solvers.get<double>("steadyTolerance");
     if (nNonOrth < 0) solvers.fail("expected 0 or more", "nNonOrthogonalCorrectors");
-    if (pRefCell < 0 || pRefCell >= mesh_.nCells())
-        solvers.fail("expected a cell index below " + std::to_string(mesh_.nCells()), "pRefCell");
+    const Index nCells = parallel::nGlobalCells(mesh_);
+    if (pRefCell < 0 || pRefCell >= nCells) solvers.fail("expected a cell index below " + std::to_string(nCells), "pRefCell");
 
     const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
     flux_.assign(nF, 0.0);
@@ -121,7 +123,8 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
     momentum_ = std::make_unique<MomentumPredictor>(U_, std::move(convectionScheme), *gradient_, *laplacian_,
                                                     std::move(solverU), theta_, solvedDirections(mesh_), context.store);
     pressure_ = std::make_unique<PressureCorrector>(p_, *gradient_, *laplacian_, std::move(solverP), nNonOrth,
-                                                    pRefCell, solvers.get<double>("pRefValue"));
+                                                    parallel::ownedLocalCell(mesh_, pRefCell),
+                                                    solvers.get<double>("pRefValue"));
     context.store.addSolveStats("U", momentum_->statsPointer());
     context.store.addSolveStats("p", pressure_->statsPointer());
 
@@ -142,7 +145,7 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
     // What a step changes and the next step starts from.
     context.state.add("U", U_.values());
     context.state.add("p", p_.values());
-    context.state.add("phi", std::span<double>(flux_));
+    context.state.addFaceFlux("phi", flux_);
 }
 
 void IncompressibleFlow::stateRestored(double t) {
@@ -178,26 +181,27 @@ double IncompressibleFlow::flowPass(int) {
     momentumSeconds_ += seconds(t0, t1);
     pressureSeconds_ += seconds(t1, Clock::now());
     // The outer residual: the change of U over this pass, relative to max |U|.
-    outerResidual_ = relativeVelocityChange(U_.values(), Upass_);
+    outerResidual_ = relativeVelocityChange(mesh_, U_.values(), Upass_);
     return outerResidual_;
 }
 
 void IncompressibleFlow::finishStep(double deltaT) {
-    const Index nC = mesh_.nCells();
-    for (Index c = 0; c < nC; ++c) {
+    std::string found;
+    for (Index c = 0; c < mesh_.nOwnedCells() && found.empty(); ++c) {
         const char* field = !std::isfinite(p_[c]) ? "p" : !U_[c].allFinite() ? "U" : nullptr;
         if (!field) continue;
         const Vec3& x = mesh_.geometry().C[c];
         char where[160];
-        std::snprintf(where, sizeof(where), " is not finite in cell %ld at (%.6g, %.6g, %.6g)", static_cast<long>(c),
-                      x.x(), x.y(), x.z());
-        throw RunError(field + std::string(where));
+        std::snprintf(where, sizeof(where), " is not finite in cell %ld at (%.6g, %.6g, %.6g)",
+                      static_cast<long>(parallel::globalCellIndex(mesh_, c)), x.x(), x.y(), x.z());
+        found = field + std::string(where);
     }
+    parallel::throwIfAny<RunError>(mesh_.communicator(), found);
     // Mass conservation of the step and the change of U.
     fvm::netOutflow(mesh_, flux_, work_);
-    continuityError_ =
-        std::max(0.0, parallel::max(nC, [&](Index c) { return std::abs(work_[c]) / mesh_.geometry().V[c]; }));
-    change_ = relativeVelocityChange(U_.values(), Ustart_) / deltaT;
+    continuityError_ = std::max(
+        0.0, parallel::maxOverCells(mesh_, [&](Index c) { return std::abs(work_[c]) / mesh_.geometry().V[c]; }));
+    change_ = relativeVelocityChange(mesh_, U_.values(), Ustart_) / deltaT;
     if (steadyTolerance_ > 0 && change_ < steadyTolerance_) steady_ = true;
 }
 
@@ -233,7 +237,7 @@ std::string IncompressibleFlow::progress() const {
 std::string IncompressibleFlow::summary() const {
     char line[160];
     std::snprintf(line, sizeof(line), "incompressible: %ld cells, theta %g, %d outer correctors",
-                  static_cast<long>(mesh_.nCells()), theta_, outer_.maxPasses());
+                  static_cast<long>(parallel::nGlobalCells(mesh_)), theta_, outer_.maxPasses());
     return line;
 }
 

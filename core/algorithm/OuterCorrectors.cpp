@@ -3,16 +3,19 @@
 #include <algorithm>
 
 #include "dictionary/Dict.hpp"
+#include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace numels::algorithm {
 
-double relativeVelocityChange(std::span<const Vec3> now, std::span<const Vec3> before) {
-    double dU = 0, Umax = 0;
-    for (std::size_t c = 0; c < now.size(); ++c) {
-        dU = std::max(dU, (now[c] - before[c]).norm());
-        Umax = std::max(Umax, now[c].norm());
+double relativeVelocityChange(const mesh::PolyMesh& mesh, std::span<const Vec3> now, std::span<const Vec3> before) {
+    double m[2] = {0, 0};  // max |U - U_before|, max |U|
+    for (Index c = 0; c < mesh.nOwnedCells(); ++c) {
+        m[0] = std::max(m[0], (now[c] - before[c]).norm());
+        m[1] = std::max(m[1], now[c].norm());
     }
-    return Umax > 0 ? dU / Umax : 0.0;
+    mesh.communicator().max(m);
+    return m[1] > 0 ? m[0] / m[1] : 0.0;
 }
 
 OuterCorrectors::OuterCorrectors(int maxPasses, double tolerance) : maxPasses_(maxPasses), tolerance_(tolerance) {}

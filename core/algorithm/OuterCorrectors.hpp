@@ -15,10 +15,16 @@
 #include "dictionary/Dict.hpp"
 #include "dictionary/ParamSpec.hpp"
 
+namespace numels::mesh {
+class PolyMesh;
+}
+
 namespace numels::algorithm {
 
-/// The outer residual of a flow pass: max |U - U_before| / max |U| (0 at rest).
-NUMELS_API double relativeVelocityChange(std::span<const Vec3> now, std::span<const Vec3> before);
+/// The outer residual of a flow pass: max |U - U_before| / max |U| (0 at rest)
+/// over the owned cells of every rank (collective).
+NUMELS_API double relativeVelocityChange(const mesh::PolyMesh& mesh, std::span<const Vec3> now,
+                                         std::span<const Vec3> before);
 
 class NUMELS_API OuterCorrectors {
 public:

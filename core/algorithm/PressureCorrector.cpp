@@ -2,6 +2,7 @@
 
 #include "fvm/FluxSums.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 #include "parallel/ThreadReduce.hpp"
 
 #include <algorithm>
@@ -15,10 +16,18 @@ namespace {
 // boundary contributions on its diagonal beyond the internal faces' (each
 // internal face adds |upper| to two diagonals). Asked per solve, as a
 // condition such as inletOutlet fixes p only on faces where flow enters.
-bool boundaryFixesLevel(const fvm::LduSystem& eq) {
-    const double diag = parallel::sum(static_cast<Index>(eq.diag.size()), [&](Index c) { return std::abs(eq.diag[c]); });
-    const double offDiagonal = parallel::sum(static_cast<Index>(eq.upper.size()),
-                                             [&](Index f) { return std::abs(eq.upper[f]) + std::abs(eq.lower[f]); });
+// On a distributed mesh the sums run over the owned rows of every rank.
+bool boundaryFixesLevel(const mesh::PolyMesh& mesh, const fvm::LduSystem& eq) {
+    const Index nOwned = mesh.nOwnedCells();
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    double sums[2] = {
+        parallel::sum(nOwned, [&](Index c) { return std::abs(eq.diag[c]); }),
+        parallel::sum(static_cast<Index>(eq.upper.size()), [&](Index f) {
+            return (own[f] < nOwned ? std::abs(eq.upper[f]) : 0.0) + (nei[f] < nOwned ? std::abs(eq.lower[f]) : 0.0);
+        })};
+    mesh.communicator().sum(sums);
+    const double diag = sums[0], offDiagonal = sums[1];
     // The margin is far above the round-off of the two sums (about N eps) and far
     // below one fixed face's share of the diagonal (about 1/(6 N)).
     return diag - offDiagonal > 1e-9 * diag;
@@ -30,7 +39,7 @@ PressureCorrector::PressureCorrector(fields::CellField<double>& p, const fvm::Gr
                                      const fvm::Laplacian& laplacian, std::unique_ptr<linear::LinearSolver> solver,
                                      int nNonOrthogonalCorrectors, Index pRefCell, double pRefValue)
     : p_(p), mesh_(p.mesh()), gradient_(gradient), laplacian_(laplacian), solver_(std::move(solver)),
-      nNonOrth_(nNonOrthogonalCorrectors), pRefCell_(pRefCell), pRefValue_(pRefValue) {
+      nNonOrth_(nNonOrthogonalCorrectors), pRefCell_(pRefCell), pRefValue_(pRefValue), halo_(mesh_) {
     const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
     A_.build(mesh_);
     eq_.resize(nC, mesh_.nInternalFaces());
@@ -47,6 +56,7 @@ PressureCorrector::PressureCorrector(fields::CellField<double>& p, const fvm::Gr
 void PressureCorrector::pressureAcceleration(double inverseRho, std::span<Vec3> acceleration) {
     gradient_.gradientOf(p_, acceleration);
     for (auto& a : acceleration) a *= -inverseRho;
+    halo_.update(acceleration);
 }
 
 void PressureCorrector::predictedFlux(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,
@@ -73,8 +83,8 @@ void PressureCorrector::solve(std::span<const double> faceCoefficient, std::span
         eq_.setZero();
         laplacian_.assemble(faceCoefficient, p_, gradP_, eq_);
         parallel::forEach(nC, [&](Index c) { eq_.source[c] -= div_[c]; });
-        pressureFixed_ = boundaryFixesLevel(eq_);
-        if (!pressureFixed_) {
+        pressureFixed_ = boundaryFixesLevel(mesh_, eq_);
+        if (!pressureFixed_ && pRefCell_ >= 0) {
             // OpenFOAM's setReference: the matrix of a closed domain is singular.
             eq_.source[pRefCell_] += eq_.diag[pRefCell_] * pRefValue_;
             eq_.diag[pRefCell_] += eq_.diag[pRefCell_];
@@ -99,6 +109,7 @@ void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3
     // u = u^ - dt/rho grad(p).
     gradient_.gradientOf(p_, gradP_);
     parallel::forEach(mesh_.nCells(), [&](Index c) { U[c] -= deltaT * inverseRho * gradP_[c]; });
+    halo_.update(U.values());  // the second ghost layer's gradient is not its owner's
     U.correctBoundary();
 }
 
@@ -112,6 +123,7 @@ void PressureCorrector::faceAcceleration(std::span<const double> inverseRhoFace,
         faceForce_[f] = -(lapFlux_[f] + bodyForce[f]) * inverseRhoFace[f];
     });
     reconstruction.reconstruct(faceForce_, acceleration);
+    halo_.update(acceleration);
 }
 
 void PressureCorrector::correctBalanced(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,

@@ -30,6 +30,7 @@
 #include "fvm/LduSystem.hpp"
 #include "linear/CsrMatrix.hpp"
 #include "linear/LinearSolver.hpp"
+#include "parallel/HaloExchange.hpp"
 
 #include <memory>
 #include <vector>
@@ -39,7 +40,9 @@ namespace numels::algorithm {
 class NUMELS_API PressureCorrector {
 public:
     /// `pRefCell`/`pRefValue` pin the level when no boundary fixes p (asked
-    /// at every solve: inletOutlet fixes p only where flow enters).
+    /// at every solve: inletOutlet fixes p only where flow enters); pRefCell
+    /// is a local cell, -1 on the ranks of a distributed run that do not own it.
+    /// The accelerations and velocities it gives are current in ghost cells.
     PressureCorrector(fields::CellField<double>& p, const fvm::GradientScheme& gradient, const fvm::Laplacian& laplacian,
                       std::unique_ptr<linear::LinearSolver> solver, int nNonOrthogonalCorrectors, Index pRefCell,
                       double pRefValue);
@@ -91,6 +94,7 @@ private:
     std::vector<double> div_, x_, fluxHat_, lapFlux_, faceForce_, ones_;
     std::vector<Vec3> gradP_, accelerationNew_;
     linear::SolveStats stats_{};
+    parallel::HaloExchange halo_;
 };
 
 }  // namespace numels::algorithm

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <stdexcept>
 
 namespace numels::algorithm {
 
@@ -24,8 +25,10 @@ ParamSpec RunOutput::parameters(const std::vector<std::string>& available) {
 }
 
 RunOutput::RunOutput(const Dict& section, const mesh::PolyMesh& mesh, std::filesystem::path dir,
-                     const std::vector<std::string>& available)
-    : mesh_(mesh), dir_(std::move(dir)) {
+                     const std::vector<std::string>& available, const mesh::PolyMesh* wholeMesh)
+    : mesh_(mesh), writtenMesh_(wholeMesh ? *wholeMesh : mesh), gather_(mesh), dir_(std::move(dir)) {
+    if (gather_.distributed() && writes() && !wholeMesh)
+        throw std::logic_error("RunOutput: rank 0 of a distributed run needs the whole mesh");
     const Dict d = section.validated(parameters(available), "output");
     fields_ = d.get<std::vector<std::string>>("fields");
     for (const auto& f : fields_)
@@ -78,6 +81,11 @@ bool RunOutput::wants(const std::string& field) const {
 }
 
 std::string RunOutput::open(io::Log& log, bool restart, const std::filesystem::path& checkpointDir) {
+    lastCheckpoint_ = wallSeconds();
+    if (!writes()) {  // rank 0 speaks for the run
+        log.setQuiet(true);
+        return "";
+    }
     std::string removed;
     if (!restart)
         for (const auto& old : {dir_, checkpointDir})
@@ -87,26 +95,44 @@ std::string RunOutput::open(io::Log& log, bool restart, const std::filesystem::p
             }
     std::filesystem::create_directories(dir_ / "vtk");
     log.open(dir_ / "log.txt", restart);
-    lastCheckpoint_ = wallSeconds();
-    vtk_ = std::make_unique<io::VtkWriter>(mesh_);
+    vtk_ = std::make_unique<io::VtkWriter>(writtenMesh_);
     pvd_ = std::make_unique<io::PvdWriter>(dir_ / "case.pvd");
     return removed.empty() ? "" : "fresh run: removed the earlier run's " + removed;
+}
+
+std::vector<io::CellArray> RunOutput::wholeArrays(const std::vector<io::CellArray>& arrays,
+                                                  std::vector<std::vector<double>>& storage) const {
+    if (!gather_.distributed()) return arrays;
+    std::vector<io::CellArray> whole;
+    for (const auto& a : arrays) {
+        storage.push_back(gather_.cells(a.values, a.nComponents));
+        whole.push_back({a.name, a.nComponents, storage.back()});
+    }
+    return whole;
 }
 
 void RunOutput::writeFields(double time, const std::vector<io::CellArray>& arrays) {
     char name[64];
     std::snprintf(name, sizeof(name), "case_%06d.vtu", nWrites_++);
-    vtk_->write(dir_ / "vtk" / name, arrays, time);
+    std::vector<std::vector<double>> storage;
+    storage.reserve(arrays.size());
+    const auto whole = wholeArrays(arrays, storage);
+    if (!writes()) return;
+    vtk_->write(dir_ / "vtk" / name, whole, time);
     pvd_->add(time, std::string("vtk/") + name);
 }
 
 std::filesystem::path RunOutput::writeLastGood(double time, const std::vector<io::CellArray>& arrays) {
     const auto file = dir_ / "lastGood.vtu";
+    std::vector<std::vector<double>> storage;
+    storage.reserve(arrays.size());
+    const auto whole = wholeArrays(arrays, storage);
+    if (!writes()) return file;
     if (!vtk_) {  // a run stepped without open(), as the tests do
         std::filesystem::create_directories(dir_);
-        vtk_ = std::make_unique<io::VtkWriter>(mesh_);
+        vtk_ = std::make_unique<io::VtkWriter>(writtenMesh_);
     }
-    vtk_->write(file, arrays, time);
+    vtk_->write(file, whole, time);
     return file;
 }
 

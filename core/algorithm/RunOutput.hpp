@@ -5,12 +5,18 @@
 // (at every write time and the end, and optionally every N steps or S seconds).
 //   "output": {"fields": ["alpha", "U"], "progressInterval": 1, "functions": [...],
 //              "checkpointInterval": 0, "checkpointWallInterval": 600}
+// On a distributed run every rank holds a RunOutput over its local mesh;
+// fields are gathered to rank 0, which alone writes files and the log, with
+// the whole mesh: the output of any number of ranks is that of one process.
 #include "Export.hpp"
 #include "algorithm/FunctionObject.hpp"
 #include "dictionary/Dict.hpp"
 #include "io/Log.hpp"
 #include "io/PvdWriter.hpp"
 #include "io/VtkWriter.hpp"
+#include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/FieldGather.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -23,9 +29,10 @@ namespace numels::algorithm {
 
 class NUMELS_API RunOutput {
 public:
-    /// `available` are the fields this run can write.
+    /// `available` are the fields this run can write. On a distributed run,
+    /// `wholeMesh` is the mesh before decomposition, on rank 0 (collective).
     RunOutput(const Dict& section, const mesh::PolyMesh& mesh, std::filesystem::path dir,
-              const std::vector<std::string>& available);
+              const std::vector<std::string>& available, const mesh::PolyMesh* wholeMesh = nullptr);
     static ParamSpec parameters(const std::vector<std::string>& available);
 
     const std::filesystem::path& dir() const { return dir_; }
@@ -62,9 +69,19 @@ public:
     /// Print a progress line if the interval has passed (or `force`).
     void progress(io::Log& log, const std::string& line, bool force);
     double wallSeconds() const;
+    /// Gathers the run's arrays to rank 0 (checkpoints, the output).
+    const parallel::FieldGather& gather() const { return gather_; }
+    /// True on the process that writes files (rank 0, or the only one).
+    bool writes() const { return mesh_.communicator().master(); }
 
 private:
+    /// The arrays over the whole mesh (rank 0 of a distributed run; the arrays themselves otherwise).
+    std::vector<io::CellArray> wholeArrays(const std::vector<io::CellArray>& arrays,
+                                           std::vector<std::vector<double>>& storage) const;
+
     const mesh::PolyMesh& mesh_;
+    const mesh::PolyMesh& writtenMesh_;
+    parallel::FieldGather gather_;
     std::filesystem::path dir_;
     std::vector<std::string> fields_;
     double progressInterval_;

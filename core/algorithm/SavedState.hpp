@@ -25,6 +25,9 @@ public:
     enum class Kind { changesEveryStep, fixed };
     void add(std::string name, std::span<double> values, Kind kind = Kind::changesEveryStep);
     void add(std::string name, std::span<Vec3> values, Kind kind = Kind::changesEveryStep);
+    /// An oriented value per face (a flux): a distributed checkpoint turns its
+    /// sign where a rank's face points against the whole mesh's.
+    void addFaceFlux(std::string name, std::span<double> values);
 
     /// Copies every array aside.
     void capture();
@@ -39,12 +42,31 @@ public:
 
     std::vector<std::string> names() const;
 
+    /// An array as a checkpoint sees it: per cell (`components` values a
+    /// cell) or, for a flux, per face.
+    struct Array {
+        std::string name;
+        std::span<double> values;
+        int components;
+        bool faceFlux;
+    };
+    std::vector<Array> arrays() const;
+
+    /// The checkpoint layout of named arrays (write() and read() use it, and
+    /// so does a distributed checkpoint with whole-mesh arrays).
+    static void writeArrays(std::ostream& out, const std::vector<std::pair<std::string, std::span<const double>>>& arrays);
+    static void readArrays(std::istream& in, const std::vector<std::pair<std::string, std::span<double>>>& arrays,
+                           const std::string& source);
+
 private:
     struct Entry {
         std::string name;
         std::span<double> values;
         std::vector<double> copy;  ///< empty for a fixed array
+        int components = 1;
+        bool faceFlux = false;
     };
+    void addEntry(Entry entry, Kind kind);
     std::vector<Entry> entries_;
 };
 

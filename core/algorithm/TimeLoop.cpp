@@ -5,6 +5,8 @@
 #include "algorithm/StopRequest.hpp"
 #include "linear/LinearSolver.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/GlobalCells.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -17,15 +19,17 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 }  // namespace
 
 TimeLoop::TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::path outputDir, io::Log& log,
-                   bool restart, std::optional<std::filesystem::path> checkpointDir)
+                   bool restart, std::optional<std::filesystem::path> checkpointDir, const mesh::PolyMesh* wholeMesh)
     : case_(c), mesh_(mesh), log_(log), time_(c.section("time")),
       mode_(makeSolverMode({c, mesh, time_, store_, state_})),
-      output_(c.section("output"), mesh, outputDir, mode_->writableFields()), outer_(mode_->outerCorrectors()),
+      output_(c.section("output"), mesh, outputDir, mode_->writableFields(), wholeMesh),
+      outer_(mode_->outerCorrectors()),
       checkpointDir_(checkpointDir ? *checkpointDir : outputDir.parent_path() / "checkpoint"), restart_(restart) {
     std::optional<double> resumeAfter;
     if (restart) {
         const auto header = readCheckpoint(checkpointDir_, c.section("physics").get<std::string>("model"),
-                                           mesh.nCells(), mesh.nFaces(), state_);
+                                           parallel::nGlobalCells(mesh), parallel::nGlobalFaces(mesh), state_,
+                                           &output_.gather());
         time_.restore(header.time);
         output_.restore(header.output);
         mode_->stateRestored(time_.time());
@@ -113,9 +117,10 @@ void TimeLoop::writeFields() { output_.writeFields(time_.time(), mode_->fieldArr
 
 void TimeLoop::writeCheckpoint() {
     algorithm::writeCheckpoint(checkpointDir_,
-                               {case_.section("physics").get<std::string>("model"), static_cast<long>(mesh_.nCells()),
-                                static_cast<long>(mesh_.nFaces()), time_.state(), output_.state()},
-                               state_);
+                               {case_.section("physics").get<std::string>("model"),
+                                static_cast<long>(parallel::nGlobalCells(mesh_)),
+                                static_cast<long>(parallel::nGlobalFaces(mesh_)), time_.state(), output_.state()},
+                               state_, &output_.gather());
     output_.checkpointWritten();
 }
 
@@ -157,7 +162,7 @@ void TimeLoop::afterStep() {
     std::vector<double> row{time_.time(), time_.deltaT(), courant_};
     if (outer_.maxPasses() > 1) row.push_back(outer_.passes());
     for (double v : mode_->historyRow()) row.push_back(v);
-    history_->row(row);
+    if (history_) history_->row(row);
     const bool last = !time_.running() || mode_->steady();
     output_.progress(log_, progressLine(), last);
     const bool writeNow = time_.writeTime() || mode_->steady();
@@ -177,8 +182,9 @@ void TimeLoop::run(const std::vector<std::string>& header) {
     for (const auto& c : mode_->historyColumns()) columns.push_back(c);
     std::optional<double> resumeAfter;
     if (restart_) resumeAfter = time_.time();
-    history_ = std::make_unique<io::CsvHistory>(output_.dir() / "history" / (mode_->historyName() + ".csv"), columns,
-                                                resumeAfter);
+    if (output_.writes())
+        history_ = std::make_unique<io::CsvHistory>(output_.dir() / "history" / (mode_->historyName() + ".csv"),
+                                                    columns, resumeAfter);
     log_.info(mode_->summary());
     startTime_ = time_.time();
     startWall_ = output_.wallSeconds();
@@ -195,7 +201,8 @@ void TimeLoop::run(const std::vector<std::string>& header) {
     }
     while (step()) {
         afterStep();
-        if (stopSignal() && time_.running() && !mode_->steady()) stopOnSignal(stopSignal());
+        const int signal = agreedStopSignal();
+        if (signal && time_.running() && !mode_->steady()) stopOnSignal(signal);
     }
     if (mode_->steady()) log_.info("steady: the run stops before endTime");
     if (unconverged_ > 0) log_.info("warning: " + std::to_string(unconverged_) + " linear solves did not converge");
@@ -212,6 +219,14 @@ void TimeLoop::stopOnSignal(int signal) {
                   signalName(signal).c_str(), time_.step(), time_.time(), (checkpointDir_ / "state.bin").string().c_str());
     log_.record("run stopped: " + std::string(line));
     throw StopRequested(line, signal);
+}
+
+// mpirun passes a Ctrl-C to every rank, but not at the same instant: the
+// ranks agree after each step, so that all stop after the same one.
+int TimeLoop::agreedStopSignal() const {
+    const auto& comm = mesh_.communicator();
+    if (!comm.parallel()) return stopSignal();
+    return static_cast<int>(comm.max(static_cast<double>(stopSignal())));
 }
 
 std::vector<StageTime> TimeLoop::stageTimes() const {

@@ -34,8 +34,12 @@ class NUMELS_API TimeLoop {
 public:
     /// Builds the mode and checks every key; with `restart`, the state comes
     /// from `checkpointDir` (default: the output folder's sibling checkpoint/).
+    /// A distributed run builds one loop per rank over the rank's local mesh
+    /// (parallel/LocalMesh.hpp), rank 0 with the `wholeMesh` it writes; every
+    /// rank steps together, and rank 0 writes what one process would.
     TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::path outputDir, io::Log& log,
-             bool restart = false, std::optional<std::filesystem::path> checkpointDir = std::nullopt);
+             bool restart = false, std::optional<std::filesystem::path> checkpointDir = std::nullopt,
+             const mesh::PolyMesh* wholeMesh = nullptr);
 
     /// What can be checked before the mesh is built (a typo must not wait for
     /// a large mesh): the time and output sections' keys and the model's name.
@@ -63,6 +67,8 @@ public:
 private:
     [[noreturn]] void stopWithLastGood(const std::string& what);
     [[noreturn]] void stopOnSignal(int signal);
+    /// The signal that stops the run, agreed by every rank (0: none).
+    int agreedStopSignal() const;
     void writeFields();
     void afterStep();
     void warnUnconverged();

@@ -10,7 +10,9 @@
 #include "fvm/NonOrthogonalCorrection.hpp"
 #include "mesh/NormalDistance.hpp"
 #include "mesh/PolyMesh.hpp"
-#include "parallel/ThreadReduce.hpp"
+#include "parallel/CollectiveError.hpp"
+#include "parallel/GlobalCells.hpp"
+#include "parallel/MeshReduce.hpp"
 #include "registry/Registrar.hpp"
 #include "time/TimeControl.hpp"
 
@@ -31,12 +33,12 @@ constexpr int alphaWeightUpdates = 10;
 // Cells of the interface for its Courant number, as interFoam's alphaCourantNo.
 bool inInterface(double alpha) { return alpha > 0.01 && alpha < 0.99; }
 
-[[noreturn]] void failAt(const mesh::PolyMesh& mesh, Index c, const std::string& what) {
+std::string inCell(const mesh::PolyMesh& mesh, Index c) {
     const Vec3& x = mesh.geometry().C[c];
     char where[160];
-    std::snprintf(where, sizeof(where), " in cell %ld at (%.6g, %.6g, %.6g)", static_cast<long>(c), x.x(), x.y(),
-                  x.z());
-    throw RunError(what + where);
+    std::snprintf(where, sizeof(where), " in cell %ld at (%.6g, %.6g, %.6g)",
+                  static_cast<long>(parallel::globalCellIndex(mesh, c)), x.x(), x.y(), x.z());
+    return where;
 }
 
 }  // namespace
@@ -106,8 +108,8 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     reconstruction_ = std::make_unique<fvm::FaceReconstruction>(mesh_);
 
     const Dict solvers = c.section("solvers").validated(solverParameters(), "solvers");
-    auto solverU = registry::Registry<linear::LinearSolver>::instance().create({"U"}, solvers.sub("U"));
-    auto solverP = registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, solvers.sub("p_rgh"));
+    auto solverU = linear::makeLinearSolver("U", solvers.sub("U"), mesh_);
+    auto solverP = linear::makeLinearSolver("p_rgh", solvers.sub("p_rgh"), mesh_);
     // alpha's weights frozen after 10 iterations: updated to the end, the
     // iterations stall on the scheme's switches (at the limit of 50 in a third
     // of the steps of cases/damBreakObstacle, 28 a step); frozen after 10, 9.8
@@ -121,11 +123,13 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     pRefValue_ = solvers.get<double>("pRefValue");
     if (nNonOrth < 0) solvers.fail("expected 0 or more", "nNonOrthogonalCorrectors");
     if (solvers.has("pRefPoint")) {
-        pRefCell_ = fields::findCell(mesh_, solvers.get<Vec3>("pRefPoint"));
+        pRefCell_ = parallel::findGlobalCell(mesh_, solvers.get<Vec3>("pRefPoint"));
         if (pRefCell_ < 0) solvers.fail("the point is in no cell of the mesh", "pRefPoint");
     }
-    if (pRefCell_ < 0 || pRefCell_ >= mesh_.nCells())
-        solvers.fail("expected a cell index below " + std::to_string(mesh_.nCells()), "pRefCell");
+    const Index nCells = parallel::nGlobalCells(mesh_);
+    if (pRefCell_ < 0 || pRefCell_ >= nCells)
+        solvers.fail("expected a cell index below " + std::to_string(nCells), "pRefCell");
+    pRefCell_ = parallel::ownedLocalCell(mesh_, pRefCell_);  // -1 on the ranks that do not own it
 
     const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
     for (auto* v : {&flux_, &alphaFace_, &massFlux_, &rhoFace_, &inverseRhoFace_, &muFace_, &bodyForce_,
@@ -151,14 +155,15 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     fields::setInitialValues(alpha_, initial.sub("alpha"));
     fields::setInitialValues(U_, initial.sub("U"));
     fields::setInitialValues(pRgh_, initial.sub("p_rgh"));
-    for (Index i = 0; i < nC; ++i)
-        if (!(alpha_[i] >= 0.0 && alpha_[i] <= 1.0)) {
-            const Vec3& x = mesh_.geometry().C[i];
-            initial.sub("alpha").fail("the initial volume fraction must lie in [0, 1]; it is " +
-                                      std::to_string(alpha_[i]) + " in cell " + std::to_string(i) + " at (" +
-                                      std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-                                      std::to_string(x.z()) + ")");
-        }
+    std::string outOfRange;
+    for (Index i = 0; i < mesh_.nOwnedCells() && outOfRange.empty(); ++i)
+        if (!(alpha_[i] >= 0.0 && alpha_[i] <= 1.0)) try {
+                initial.sub("alpha").fail("the initial volume fraction must lie in [0, 1]; it is " +
+                                          std::to_string(alpha_[i]) + inCell(mesh_, i));
+            } catch (const InputError& e) {
+                outOfRange = e.what();
+            }
+    parallel::throwIfAny<InputError>(mesh_.communicator(), outOfRange);
 
     // Boundaries: alpha first, as rho on the boundary and the pressure
     // conditions (p_rgh from a total or static p) follow from it.
@@ -195,8 +200,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     momentum_->syncComponents();
     updateStaticPressure();
 
-    waterVolume0_ = 0;
-    for (Index i = 0; i < nC; ++i) waterVolume0_ += alpha_[i] * g.V[i];
+    waterVolume0_ = parallel::sumOverCells(mesh_, [&](Index i) { return alpha_[i] * g.V[i]; });
 
     // The stiff interface time scale: a fraction eps of water carried into an
     // air cell of height h weighs eps rho1 g V and is held by the air's mass
@@ -212,7 +216,8 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
             if (f < mesh_.nInternalFaces()) projected[mesh_.neighbour()[f]] += a;
         }
         double h = 1e300;
-        for (Index i = 0; i < nC; ++i) h = std::min(h, 2.0 * g.V[i] / projected[i]);
+        for (Index i = 0; i < mesh_.nOwnedCells(); ++i) h = std::min(h, 2.0 * g.V[i] / projected[i]);
+        h = mesh_.communicator().min(h);
         const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
         const double light = std::min(rho1, rho2), contrast = std::abs(rho1 - rho2);
         gravityTime_ = contrast > 0 ? std::sqrt(light * h / (contrast * gravity_.g.norm())) : 0.0;
@@ -222,7 +227,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     context.state.add("U", U_.values());
     context.state.add("p_rgh", pRgh_.values());
     context.state.add("alpha", alpha_.values());
-    context.state.add("phi", std::span<double>(flux_));
+    context.state.addFaceFlux("phi", flux_);
 }
 
 void TwoPhaseFlow::updateProperties() {
@@ -295,9 +300,9 @@ double TwoPhaseFlow::courant(double deltaT) { return fvm::maxCourant(mesh_, flux
 double TwoPhaseFlow::interfaceCourant(double deltaT) {
     fvm::cellCourant(mesh_, flux_, deltaT, work_);
     double co = 0;
-    for (Index c = 0; c < mesh_.nCells(); ++c)
+    for (Index c = 0; c < mesh_.nOwnedCells(); ++c)
         if (inInterface(alpha_[c])) co = std::max(co, work_[c]);
-    return co;
+    return mesh_.communicator().max(co);
 }
 
 void TwoPhaseFlow::beginStep(double t, double deltaT) {
@@ -313,7 +318,8 @@ void TwoPhaseFlow::beginStep(double t, double deltaT) {
     momentum_->syncComponents();
     parallel::forEach(mesh_.nFaces(), [&](Index f) { pressureCoefficient_[f] = deltaT * inverseRhoFace_[f]; });
     // A closed domain pins p (not p_rgh) in pRefCell, as interFoam does.
-    pressure_->setReferenceValue(pRefValue_ - rho_[pRefCell_] * ghCell_[pRefCell_]);
+    const double hydrostatic = pRefCell_ >= 0 ? rho_[pRefCell_] * ghCell_[pRefCell_] : 0.0;
+    pressure_->setReferenceValue(pRefValue_ - parallel::valueFromOwner(mesh_, pRefCell_, hydrostatic));
 }
 
 double TwoPhaseFlow::flowPass(int) {
@@ -334,7 +340,7 @@ double TwoPhaseFlow::flowPass(int) {
     momentumSeconds_ += seconds(t0, t1);
     pressureSeconds_ += seconds(t1, Clock::now());
     // The outer residual: the change of U over this pass, relative to max |U|.
-    return relativeVelocityChange(U_.values(), Upass_);
+    return relativeVelocityChange(mesh_, U_.values(), Upass_);
 }
 
 void TwoPhaseFlow::transport(double, double deltaT) {
@@ -346,25 +352,28 @@ void TwoPhaseFlow::transport(double, double deltaT) {
 }
 
 void TwoPhaseFlow::finishStep(double) {
-    const Index nC = mesh_.nCells();
     minAlpha_ = 1e300;
     maxAlpha_ = -1e300;
-    for (Index c = 0; c < nC; ++c) {
-        if (!std::isfinite(alpha_[c])) failAt(mesh_, c, "alpha is not finite");
-        if (!std::isfinite(pRgh_[c])) failAt(mesh_, c, "p_rgh is not finite");
-        if (!U_[c].allFinite()) failAt(mesh_, c, "U is not finite");
+    std::string found;
+    for (Index c = 0; c < mesh_.nOwnedCells() && found.empty(); ++c) {
+        if (!std::isfinite(alpha_[c])) found = "alpha is not finite" + inCell(mesh_, c);
+        else if (!std::isfinite(pRgh_[c])) found = "p_rgh is not finite" + inCell(mesh_, c);
+        else if (!U_[c].allFinite()) found = "U is not finite" + inCell(mesh_, c);
         // Far outside [0, 1] the transport has lost the interface: stop
         // rather than carry negative water.
-        if (alpha_[c] < -0.1 || alpha_[c] > 1.1)
-            failAt(mesh_, c,
-                   "alpha left [0, 1] (" + std::to_string(alpha_[c]) + "): lower time.maxInterfaceCourant");
+        else if (alpha_[c] < -0.1 || alpha_[c] > 1.1)
+            found = "alpha left [0, 1] (" + std::to_string(alpha_[c]) + ")" + inCell(mesh_, c) +
+                    ": lower time.maxInterfaceCourant";
         minAlpha_ = std::min(minAlpha_, alpha_[c]);
         maxAlpha_ = std::max(maxAlpha_, alpha_[c]);
     }
-    waterVolume_ = parallel::sum(nC, [&](Index c) { return alpha_[c] * mesh_.geometry().V[c]; });
+    parallel::throwIfAny<RunError>(mesh_.communicator(), found);
+    minAlpha_ = mesh_.communicator().min(minAlpha_);
+    maxAlpha_ = mesh_.communicator().max(maxAlpha_);
+    waterVolume_ = parallel::sumOverCells(mesh_, [&](Index c) { return alpha_[c] * mesh_.geometry().V[c]; });
     fvm::netOutflow(mesh_, flux_, work_);
-    continuityError_ =
-        std::max(0.0, parallel::max(nC, [&](Index c) { return std::abs(work_[c]) / mesh_.geometry().V[c]; }));
+    continuityError_ = std::max(
+        0.0, parallel::maxOverCells(mesh_, [&](Index c) { return std::abs(work_[c]) / mesh_.geometry().V[c]; }));
 }
 
 std::vector<io::CellArray> TwoPhaseFlow::fieldArrays(const std::vector<std::string>& names) {
@@ -419,7 +428,7 @@ std::string TwoPhaseFlow::summary() const {
     std::snprintf(line, sizeof(line),
                   "twoPhase: %ld cells, %s (rho %g, nu %g) and %s (rho %g, nu %g), %s mixed, alpha by %s, theta %g, "
                   "%d outer correctors",
-                  static_cast<long>(mesh_.nCells()), mixture_.phase1().name.c_str(), mixture_.phase1().rho,
+                  static_cast<long>(parallel::nGlobalCells(mesh_)), mixture_.phase1().name.c_str(), mixture_.phase1().rho,
                   mixture_.phase1().nu, mixture_.phase2().name.c_str(), mixture_.phase2().rho, mixture_.phase2().nu,
                   mixture_.mixesNu() ? "nu" : "mu", alphaScheme_.c_str(), theta_, outer_.maxPasses());
     return line;

@@ -68,7 +68,9 @@ void ConvectionOperator::setPattern(const mesh::PolyMesh& mesh) {
         column_[fill[nei[f]]++] = own[f];
     }
     diag_.assign(nCells, 0.0);
-    colourChunks(nCells);
+    // A distributed run relaxes its owned rows; ghost columns are read, never relaxed.
+    nRelaxed_ = mesh.nOwnedCells();
+    colourChunks(nRelaxed_);
 }
 
 void ConvectionOperator::colourChunks(Index nCells) {
@@ -83,7 +85,7 @@ void ConvectionOperator::colourChunks(Index nCells) {
         for (Index c = a * sweepChunk; c < std::min(nCells, (a + 1) * sweepChunk); ++c)
             for (Index k = start_[c]; k < start_[c + 1]; ++k) {
                 const Index b = column_[k] / sweepChunk;
-                if (b != a && colour[b] >= 0) taken[colour[b]] = 1;
+                if (b != a && b < nChunks && colour[b] >= 0) taken[colour[b]] = 1;
             }
         colour[a] = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
         nColours = std::max(nColours, colour[a] + 1);
@@ -134,7 +136,7 @@ void ConvectionOperator::build(const mesh::PolyMesh& mesh, std::span<const doubl
 }
 
 void ConvectionOperator::sweep(std::span<const double> rhs, std::span<double> x, int sweeps) const {
-    const Index n = static_cast<Index>(diag_.size());
+    const Index n = nRelaxed_;
     const int nColours = static_cast<int>(colourStart_.size()) - 1;
     auto relax = [&](Index c) {
         double s = rhs[c];

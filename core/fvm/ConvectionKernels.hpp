@@ -47,13 +47,15 @@ public:
     /// Refill the coefficients for a flux, weights, time step and theta.
     void build(const mesh::PolyMesh& mesh, std::span<const double> flux, std::span<const double> beta, double deltaT,
                double theta);
-    /// x <- symmetric Gauss-Seidel sweeps on M x = rhs, starting from x.
+    /// x <- symmetric Gauss-Seidel sweeps on M x = rhs, starting from x; on a
+    /// distributed mesh over the owned rows, ghost entries of x held fixed.
     void sweep(std::span<const double> rhs, std::span<double> x, int sweeps) const;
 
 private:
     void colourChunks(Index nCells);
 
     std::vector<double> diag_;
+    Index nRelaxed_ = 0;            ///< the rows a sweep relaxes (the owned cells)
     std::vector<Index> start_;      ///< CSR offsets of each cell's off-diagonal entries
     std::vector<Index> column_;
     std::vector<double> coeff_;

@@ -2,7 +2,7 @@
 
 #include "fvm/CellGather.hpp"
 #include "mesh/PolyMesh.hpp"
-#include "parallel/ThreadReduce.hpp"
+#include "parallel/MeshReduce.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +25,7 @@ void cellCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, doubl
 
 double maxCourant(const mesh::PolyMesh& mesh, std::span<const double> flux, double deltaT, std::span<double> work) {
     cellCourant(mesh, flux, deltaT, work);
-    return parallel::max(mesh.nCells(), [&](Index c) { return work[c]; });
+    return parallel::maxOverCells(mesh, [&](Index c) { return work[c]; });
 }
 
 }  // namespace numels::fvm

@@ -1,6 +1,8 @@
 #include "linear/LinearSolver.hpp"
 
 #include "InputError.hpp"
+#include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 #include "registry/RegistryImpl.hpp"
 
 #include <cmath>
@@ -14,6 +16,26 @@ namespace {
 }  // namespace
 
 namespace numels::linear {
+
+std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& equation, const Dict& settings,
+                                               const mesh::PolyMesh& mesh) {
+    const auto& family = registry::Registry<LinearSolver>::instance();
+    auto solver = family.create({equation}, settings);
+    if (mesh.partition() && !solver->distributed()) {
+        std::string others;
+        for (const auto& name : family.names()) try {
+                if (family.create({equation}, Dict::fromJson(name, "(probe)"))->distributed())
+                    others += (others.empty() ? "" : ", ") + name;
+            } catch (const std::exception&) {  // a solver that needs more than its name is left out
+            }
+        const std::string type = registry::typeOf(settings, "linear solver");
+        const Dict where = settings.isString() ? settings : settings.sub("type");
+        where.fail("the " + type + " solver works on one process only, and this run is on " +
+                   std::to_string(mesh.communicator().size()) + " MPI ranks; choose one that runs distributed: " +
+                   others + " (pcg with \"preconditioner\": \"AMG\" for a pressure)");
+    }
+    return solver;
+}
 
 void LinearSolver::checkSizes(const CsrMatrix& A, std::span<const double> b, std::span<const double> x) const {
     if (static_cast<Index>(b.size()) != A.nRows() || static_cast<Index>(x.size()) != A.nRows())

@@ -19,6 +19,7 @@
 #include "linear/CsrMatrix.hpp"
 #include "registry/Registry.hpp"
 
+#include <memory>
 #include <span>
 #include <string>
 
@@ -67,6 +68,13 @@ protected:
 private:
     std::string equation_;
 };
+
+/// The solver `settings` names for `equation`, checked against the mesh it
+/// will solve on: a solver that runs on one process only, asked for on a
+/// distributed mesh, is an InputError at `settings` that names those that run
+/// distributed (before the run starts, not at its first solve).
+NUMELS_API std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& equation, const Dict& settings,
+                                                          const mesh::PolyMesh& mesh);
 
 }  // namespace numels::linear
 

@@ -28,6 +28,10 @@ class NUMELS_API FieldGather {
 public:
     explicit FieldGather(const mesh::PolyMesh& mesh);
 
+    /// False on a whole mesh (the arrays are plain copies).
+    bool distributed() const { return partition_ != nullptr; }
+    const Communicator& communicator() const { return *communicator_; }
+
     /// Every owned cell's `components` values, in global cell order, on rank 0 (empty elsewhere).
     std::vector<double> cells(std::span<const double> local, int components = 1) const;
     /// Every face's value in global face order on rank 0; `oriented` values

@@ -10,6 +10,7 @@
 #include "parallel/Communicator.hpp"
 #include "parallel/Decomposition.hpp"
 #include "parallel/DecompositionReport.hpp"
+#include "parallel/RunMeshes.hpp"
 #include "parallel/Threads.hpp"
 
 #include <cstdlib>
@@ -51,17 +52,14 @@ int checkCommand(const CaseArguments& args, registry::PluginLoader& loader) {
 }
 
 int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
-    // Several copies of a serial run would write over each other's output.
-    if (parallel::launchedByMpi() && parallel::world().parallel())
-        throw RunError("started on " + std::to_string(parallel::world().size()) +
-                       " MPI ranks, but numels does not run a case distributed yet (the decomposition, local meshes, "
-                       "halo exchange and the pcg and bicgstab solvers are in; the time loop is not wired to them); "
-                       "run on one process");
+    // Started by mpirun: one rank of a distributed run; else one process and no MPI at all.
+    const parallel::Communicator& comm = parallel::launchedByMpi() ? parallel::world() : parallel::serial();
     parallel::setThreadCount(args.threads);
     const algorithm::Case c(args.casePath, args.overrides, loader);
-    const auto mesh = checkedMesh(c, false);
+    const auto meshes = parallel::distributeMesh(checkedMesh(c, false), c.dict(), comm);
     io::Log log;
-    algorithm::TimeLoop loop(c, *mesh, c.dir() / "output", log, args.restart);
+    algorithm::TimeLoop loop(c, meshes.solved(), c.dir() / "output", log, args.restart, std::nullopt,
+                             meshes.written());
     algorithm::installStopHandlers();
     // The log's header: what ran, on what, when.
     const std::time_t now = std::time(nullptr);
@@ -72,6 +70,9 @@ int runCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     std::vector<std::string> header{version, "command: " + args.commandLine,
                                     "case: " + std::filesystem::absolute(c.dir()).string(), std::string("date: ") + date,
                                     "threads: " + std::to_string(parallel::threadCount())};
+    if (comm.parallel())
+        header.push_back("MPI ranks: " + std::to_string(comm.size()) + ", decomposition " +
+                         parallel::decompositionName(c.dict()));
     if (parallel::threadCount() > 1) {
         const char* policy = std::getenv("OMP_WAIT_POLICY");
         header.push_back(std::string("OMP_WAIT_POLICY: ") + (policy ? policy : "(OpenMP's default)"));

@@ -4,6 +4,7 @@
 
 #include "InputError.hpp"
 #include "algorithm/StopRequest.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -33,6 +34,16 @@ void passiveWaitingForThreads(char** argv) {
     execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy
 }
 
+// Every rank of a distributed run meets the same input error, stop or signal
+// (they are decided together); rank 0 says it once.
+bool speaksForTheRun() {
+    try {
+        return !numels::parallel::launchedByMpi() || numels::parallel::world().master();
+    } catch (...) {  // no communicator to ask
+        return true;
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,13 +51,13 @@ int main(int argc, char** argv) {
     try {
         return numels::cli::dispatch(argc, argv);
     } catch (const numels::algorithm::StopRequested& e) {
-        std::cerr << "numels: run stopped by " << e.what() << '\n';
+        if (speaksForTheRun()) std::cerr << "numels: run stopped by " << e.what() << '\n';
         return 128 + e.signal();
     } catch (const numels::InputError& e) {
-        std::cerr << "numels: " << e.what() << '\n';
+        if (speaksForTheRun()) std::cerr << "numels: " << e.what() << '\n';
         return 2;
     } catch (const numels::RunError& e) {
-        std::cerr << "numels: run stopped: " << e.what() << '\n';
+        if (speaksForTheRun()) std::cerr << "numels: run stopped: " << e.what() << '\n';
         return 3;
     } catch (const std::exception& e) {
         std::cerr << "numels: internal error: " << e.what() << '\n';

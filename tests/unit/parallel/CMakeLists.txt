@@ -19,11 +19,3 @@ foreach(ranks 1 2 4)
   set_tests_properties(parallel.mpi.ranks${ranks} PROPERTIES LABELS "unit;quick;mpi" TIMEOUT 120
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endforeach()
-
-# Until the time loop runs distributed, a run started on several ranks stops
-# before it writes anything, instead of running copies over one output.
-add_test(NAME parallel.mpi.runOnRanksSaysItIsNotWired
-         COMMAND ${NUMELS_MPIEXEC} --oversubscribe -np 2 $<TARGET_FILE:numels> run ${PROJECT_SOURCE_DIR}/cases/cavity)
-set_tests_properties(parallel.mpi.runOnRanksSaysItIsNotWired PROPERTIES LABELS "errors;quick;mpi" TIMEOUT 60
-                     PASS_REGULAR_EXPRESSION "started on 2 MPI ranks, but numels does not run a case distributed yet"
-                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
