@@ -49,6 +49,10 @@ void RunOutput::makeFunctions(const fields::FieldStore& store, const std::vector
     // output/vtk and output/history are the run's own folders.
     std::vector<std::string> taken{"vtk", "history", "log", "case", "lastGood"};
     taken.insert(taken.end(), reserved.begin(), reserved.end());
+    if (gather_.distributed() && !functionDicts_.empty())
+        functionDicts_.front().fail("function objects do not run on several MPI ranks yet (each would sample its "
+                                    "own part of the mesh); run this case on one process, or without them: "
+                                    "--set 'output.functions=[]'");
     std::vector<std::string> names;
     for (const Dict& f : functionDicts_) {
         const std::string name = f.has("name") ? f.get<std::string>("name") : "";

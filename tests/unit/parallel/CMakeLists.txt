@@ -17,5 +17,6 @@ foreach(ranks 1 2 4)
            COMMAND ${NUMELS_MPIEXEC} --oversubscribe -np ${ranks} $<TARGET_FILE:test_parallel_mpi>)
   # Open MPI refuses root unless told; CI runs as root in a container.
   set_tests_properties(parallel.mpi.ranks${ranks} PROPERTIES LABELS "unit;quick;mpi" TIMEOUT 120
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1"
+                       RESOURCE_LOCK mpi)
 endforeach()

@@ -204,6 +204,16 @@ TEST(DistributedRun, DamBreakGivesTheSerialResults) {
     }
 }
 
+// 3-D, with an open roof (the atmosphere's total-pressure and inletOutlet
+// conditions) and a box in the tank; half the case's resolution (6 300 cells).
+TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
+    expectSerialResults<TwoPhaseRun>(
+        "damBreak3D",
+        with(tightSolvers, {"mesh.refinement=0.5", R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
+                            "time.endTime=0.03", "time.writeInterval=0.015", "output.functions=[]"}),
+        {"U", "p_rgh", "alpha"}, "damBreak3D");
+}
+
 // CICSAM's weights switch with the iterate (NVD), and the shear flow's 50
 // weight updates end before the implicit iterations reach 1e-12: the weights
 // are frozen at an iterate that differs with the sweep's order, so the ranks

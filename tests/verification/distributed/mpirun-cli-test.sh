@@ -4,7 +4,8 @@
 # process writes (rank 0 writes the whole mesh: no per-rank files), and its
 # checkpoint continues on another number of ranks: `numels run --restart` on
 # one process after the 2-rank run, and 2 ranks after a 1-process run, reach
-# the end time.
+# the end time. A solver or a function object that does not run distributed
+# is an input error, said once.
 #   mpirun-cli-test.sh NUMELS MPIEXEC CASE_DIR
 set -u
 numels=$1 mpiexec=$2 source=$3
@@ -36,4 +37,16 @@ for d in 1 2; do
     last=$(tail -n 1 "$work/$d/output/history/solver.csv" | cut -d, -f1)
     awk -v t="$last" 'BEGIN { exit !(t > 0.1499 && t < 0.1501) }' || fail "run $d restarted ends at t = $last, not 0.15"
 done
+# A solver of one process (the case's cholmod) on 2 ranks: an input error, said once, before the run.
+"$mpiexec" --oversubscribe -np 2 "$numels" run "$work/1" --set time.endTime=0.01 --set 'output.functions=[]' \
+    >"$work/c.stdout" 2>"$work/c.stderr"
+[ $? -eq 2 ] || fail "cholmod on 2 ranks does not stop with an input error"
+[ "$(grep -c 'solvers.p.type: the cholmod solver works on one process only' "$work/c.stderr")" -eq 1 ] ||
+    fail "the cholmod error is not said once: $(cat "$work/c.stderr")"
+# Function objects would each sample their rank's part: an input error for now.
+"$mpiexec" --oversubscribe -np 2 "$numels" run "$work/1" --set time.endTime=0.01 \
+    --set 'solvers.p={"type":"pcg"}' >"$work/f.stdout" 2>"$work/f.stderr"
+[ $? -eq 2 ] || fail "a case with function objects on 2 ranks does not stop with an input error"
+[ "$(grep -c 'function objects do not run on several MPI ranks yet' "$work/f.stderr")" -eq 1 ] ||
+    fail "the function-object error is not said once: $(cat "$work/f.stderr")"
 echo "PASS: 2 ranks logged, the files of one process written, checkpoints continue on 1 and 2 ranks"
