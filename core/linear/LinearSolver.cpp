@@ -22,7 +22,7 @@ void LinearSolver::checkSizes(const CsrMatrix& A, std::span<const double> b, std
                                     " values for a matrix of " + std::to_string(A.nRows()) + " rows");
     if (A.nOwnedRows() != A.nRows() && !distributed())
         throw RunError("linear solver for equation " + equation_ +
-                       " does not run distributed yet; in a run on several ranks use pcg");
+                       " does not run distributed yet; in a run on several ranks use pcg, bicgstab or amg");
 }
 
 void LinearSolver::fail(std::string_view solver, const std::string& what) const {

@@ -1,5 +1,7 @@
 #include "HypreSession.hpp"
 
+#include "parallel/Communicator.hpp"
+
 #include <HYPRE_utilities.h>
 
 #include <cstdlib>
@@ -9,20 +11,13 @@ namespace numels::linear {
 
 namespace {
 
-// A process started by mpirun, srun or another launcher (then its settings stand).
-bool launchedByMpi() {
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
-        if (std::getenv(v) != nullptr) return true;
-    return false;
-}
-
 class HypreSession {
 public:
     HypreSession() {
         int initialised = 0;
         MPI_Initialized(&initialised);
         if (!initialised) {
-            if (!launchedByMpi()) {
+            if (!parallel::launchedByMpi()) {
                 // An OpenMPI singleton that only ever talks to itself: without
                 // these it starts an orted daemon and probes the network
                 // transports, 0.32-0.40 s at start and 0.05 s at exit on the
@@ -56,12 +51,23 @@ private:
     bool startedMpi_ = false;
 };
 
-}  // namespace
-
-MPI_Comm hypreCommunicator() {
+void startHypre() {
     // Constructed on first use; destroyed at exit, after every solver that
     // was made by the program (they are gone before static destruction).
     static const HypreSession session;
+}
+
+}  // namespace
+
+MPI_Comm hypreCommunicator(const parallel::Communicator& comm) {
+    if (const void* native = comm.native()) {
+        startHypre();  // MPI is up: the communicator initialised it
+        return *static_cast<const MPI_Comm*>(native);
+    }
+    // Under a launcher the mpi communicator initialises MPI (it makes Open
+    // MPI's symbols global first, which its transports need), not hypre.
+    if (parallel::launchedByMpi()) parallel::world();
+    startHypre();
     return MPI_COMM_SELF;
 }
 

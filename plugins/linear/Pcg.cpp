@@ -61,7 +61,7 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
 
     try {
         if (control_.carryOn(0, stats.initialResidual, stats.finalResidual)) {
-            const Index row = preconditioner_->update(block_.of(A));
+            const Index row = preconditioner_->update(preconditioner_->distributed() ? A : block_.of(A));
             if (comm.any(row >= 0)) {
                 const std::string at = std::to_string(static_cast<long>(comm.max(1.0 * row)));
                 if (preconditionerName_ == "AMG")
@@ -102,6 +102,7 @@ SolveStats Pcg::solve(const CsrMatrix& A, std::span<const double> b, std::span<d
                 stats.finalResidual = rows_.sumMag(r_) / normFactor;
                 checkFinite("pcg", stats.finalResidual);
             } while (control_.carryOn(++stats.iterations, stats.initialResidual, stats.finalResidual));
+            preconditioner_->solved(stats.iterations);
         }
     } catch (const RunError&) {
         throw;

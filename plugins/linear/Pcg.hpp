@@ -7,12 +7,13 @@
 // indefinite or non-symmetric matrix) throws RunError. On a distributed run
 // the iteration is over the owned rows of every rank: ghost values of the
 // search direction come by halo exchange before each product, sums through
-// the communicator, and the preconditioner factorises each rank's owned block
+// the communicator, and DIC or diagonal factorises each rank's owned block
 // (block Jacobi, as OpenFOAM's processor-local DIC), so the iteration count
 // grows a little with the ranks; the solution leaves with its ghosts current.
 // "AMG" is one hypre BoomerAMG V-cycle (AmgPreconditioner.hpp) whose keys go
 // in the "amg" object; it keeps the iteration count nearly independent of
-// the mesh size where DIC's doubles with each refinement.
+// the mesh size where DIC's doubles with each refinement, and, its hierarchy
+// being global over the ranks, of the number of ranks.
 //   "solvers": {"p": {"type": "pcg", "preconditioner": "DIC", "tolerance": 1e-7, "relTol": 0.01}}
 //   "solvers": {"p_rgh": {"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-7, "amg": {"strongThreshold": 0.5}}}
 #include "Preconditioner.hpp"

@@ -10,7 +10,7 @@ namespace numels::linear {
 
 Index Preconditioner::update(const CsrMatrix& A) {
     matrix_ = &A;
-    if (A.patternId() == patternId_ && A.valuesId() == valuesId_) return -1;
+    if (!distributed() && A.patternId() == patternId_ && A.valuesId() == valuesId_) return -1;
     const Index badRow = factorise(A);
     // A failed factorisation is not cached: the next solve tries again.
     patternId_ = badRow < 0 ? A.patternId() : 0;

@@ -158,6 +158,79 @@ TEST(Amg, SetupReusedWhileTheValuesStayAndRedoneWhenTheyChange) {
     }
 }
 
+// The "amg" keys of a solver's settings: the solver's own for amg, pcg's "amg" object.
+nlohmann::json withAmgKeys(nlohmann::json settings, const nlohmann::json& keys) {
+    nlohmann::json& target = settings["type"] == "amg" ? settings : settings["amg"];
+    if (target.is_null()) target = nlohmann::json::object();
+    target.update(keys);
+    return settings;
+}
+
+TEST(Amg, AReusedHierarchyStillReachesTheToleranceOfTheNewMatrix) {
+    // New values that keep the surface where it is (water 1000 -> 1025 and
+    // back, air as it was): the old hierarchy still fits.
+    const Problem p = twoPhase(16);
+    testing::TwoPhaseSettings sea;
+    sea.rhoWater = 1025.0;
+    const Problem salty = twoPhase(16, sea);
+    for (const auto& base : {amgSolver, pcgAmg}) {
+        SCOPED_TRACE(base.dump());
+        linear::CsrMatrix A(*p.mesh);
+        A.fill(p.eq);
+        const auto solver = testing::makeSolver(withAmgKeys(base, {{"setupReuse", 3}}), "p_rgh");
+        const linear::BoomerAmg& amg = hierarchyOf(*solver);
+        std::vector<double> x = p.zeros();
+        const linear::SolveStats first = solver->solve(A, p.eq.source, x);
+        for (int k = 1; k <= 3; ++k) {
+            const Problem& step = k % 2 == 1 ? salty : p;
+            A.fill(step.eq);
+            x = p.zeros();
+            const linear::SolveStats stats = solver->solve(A, step.eq.source, x);
+            EXPECT_TRUE(stats.converged);
+            EXPECT_LT(stats.finalResidual, 1e-10);
+            EXPECT_LT(testing::relativeError(x, step.reference), 1e-7);
+            // Three sets of values served by the first set-up, the fourth set up again.
+            EXPECT_EQ(amg.setups(), k < 3 ? 1 : 2) << "solve " << k;
+            EXPECT_EQ(amg.reuses(), k < 3 ? k : 2) << "solve " << k;
+            EXPECT_LE(stats.iterations, 1.5 * first.iterations) << "solve " << k;
+        }
+        EXPECT_EQ(amg.matrixBuilds(), 1);
+    }
+}
+
+TEST(Amg, AReusedHierarchyThatNoLongerFitsIsSetUpAgain) {
+    // A diagonal 1.5 times larger: the old hierarchy is far off.
+    const Problem p = twoPhase(12);
+    fvm::LduSystem changed = p.eq;
+    for (double& d : changed.diag) d *= 1.5;
+    const auto reference = testing::directSolve(*p.mesh, changed);
+    for (const auto& base : {amgSolver, pcgAmg}) {
+        SCOPED_TRACE(base.dump());
+        linear::CsrMatrix A(*p.mesh);
+        A.fill(p.eq);
+        const auto solver = testing::makeSolver(withAmgKeys(base, {{"setupReuse", 10}}), "p_rgh");
+        const linear::BoomerAmg& amg = hierarchyOf(*solver);
+        std::vector<double> x = p.zeros();
+        solver->solve(A, p.eq.source, x);
+        A.fill(changed);
+        x = p.zeros();
+        const linear::SolveStats stats = solver->solve(A, changed.source, x);
+        EXPECT_TRUE(stats.converged);
+        EXPECT_LT(testing::relativeError(x, reference), 1e-7);
+        if (base["type"] == "amg") {
+            EXPECT_EQ(amg.setups(), 2);  // at the first cycle that did not reduce the residual
+        } else {
+            // CG with the old V-cycle converges, in too many iterations: the
+            // next new values get a new set-up.
+            EXPECT_EQ(amg.setups(), 1);
+            A.fill(p.eq);
+            x = p.zeros();
+            solver->solve(A, p.eq.source, x);
+            EXPECT_EQ(amg.setups(), 2);
+        }
+    }
+}
+
 TEST(Amg, StrongThresholdFollowsTheStencilUnlessGiven) {
     const auto square = testing::unitSquare(8);
     const fvm::LduSystem eq2 = testing::poisson(*square);
@@ -295,6 +368,8 @@ TEST(Amg, BadSettingsAreInputErrorsNamingTheKey) {
     EXPECT_THAT(amg("coarsest", "LU"), HasSubstr("solvers.p.coarsest"));
     EXPECT_THAT(amg("sweep", 2), HasSubstr("did you mean \"sweeps\""));
     EXPECT_THAT(amg("relTol", 2.0), HasSubstr("relTol"));
+    EXPECT_THAT(amg("setupReuse", 0), HasSubstr("solvers.p.setupReuse"));
+    EXPECT_THAT(amg("setupReuseGrowth", 0.5), HasSubstr("solvers.p.setupReuseGrowth"));
 
     EXPECT_THAT(inputErrorOf({{"type", "pcg"}, {"preconditioner", "AMG"}, {"amg", {{"sweeps", 0}}}}),
                 HasSubstr("solvers.p.amg.sweeps"));

@@ -5,11 +5,14 @@ numels_add_unit_test(NAME test_parallel
   SOURCES LocalMeshTest.cpp
   LIBRARIES numels_mesh_objects numels_decomposition_objects)
 
-add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp FieldGatherTest.cpp)
+add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp DistributedAmgTest.cpp
+                                FieldGatherTest.cpp ${PROJECT_SOURCE_DIR}/tests/unit/linear/TwoPhasePressure.cpp)
 target_link_libraries(test_parallel_mpi PRIVATE numels_core GTest::gtest GTest::gtest_main numels_mesh_objects
                                                 numels_decomposition_objects numels_communicator_objects
                                                 numels_linear_objects)
 target_compile_options(test_parallel_mpi PRIVATE ${NUMELS_WARNINGS})
+# The AMG tests read BoomerAMG's counters and use the two-phase pressure equation.
+target_include_directories(test_parallel_mpi PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${PROJECT_SOURCE_DIR}/tests/unit/linear)
 set_target_properties(test_parallel_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 find_program(NUMELS_MPIEXEC NAMES mpiexec mpirun)
 foreach(ranks 1 2 4)

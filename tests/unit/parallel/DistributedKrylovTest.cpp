@@ -2,7 +2,8 @@
 // ranks: a Helmholtz equation (V x - sum |Sf|/|d| (x_N - x_P) = V f, with an
 // upwinded convection term for bicgstab) on every rank's local mesh gives the
 // serial solution of the whole mesh to the solver's tolerance, ghosts
-// included; a solver that is not distributed says so.
+// included (pcg with DIC and with AMG, amg, bicgstab); a solver that is not
+// distributed says so.
 #include "PartitionTestSupport.hpp"
 
 #include "InputError.hpp"
@@ -68,16 +69,22 @@ TEST(DistributedPcg, GivesTheSerialSolutionOnEveryRank) {
         EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c << (c < local->nOwnedCells() ? "" : " (ghost)");
 }
 
-TEST(DistributedPcg, AmgOnEachRanksBlockGivesTheSerialSolution) {
+TEST(DistributedPcg, AmgGivesTheSerialSolution) {
+    // pcg with the global BoomerAMG hierarchy, and amg's own V-cycles.
     const auto& comm = world();
     const auto mesh = test::periodicBox();
     const auto serial = solve(*mesh, R"({"type": "pcg", "tolerance": 1e-14, "maxIter": 1000})");
     const auto local = localMesh(*mesh, test::decompose(*mesh, "\"metis\"", comm.size()), comm);
-    const auto x = solve(*local, R"({"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-12, "maxIter": 1000})");
     double scale = 0.0;
     for (double v : serial) scale = std::max(scale, std::abs(v));
     const auto& globalCell = local->partition()->globalCell;
-    for (Index c = 0; c < local->nCells(); ++c) EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c;
+    for (const char* settings : {R"({"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-12, "maxIter": 1000})",
+                                 R"({"type": "amg", "tolerance": 1e-12, "maxIter": 1000})"}) {
+        SCOPED_TRACE(settings);
+        const auto x = solve(*local, settings);
+        for (Index c = 0; c < local->nCells(); ++c)
+            EXPECT_NEAR(x[c], serial[globalCell[c]], 1e-9 * scale) << "cell " << c;
+    }
 }
 
 TEST(DistributedBiCgStab, GivesTheSerialSolutionOnEveryRank) {
