@@ -19,6 +19,13 @@
 //   build/tests/pressureSolveBench [N,N,...] [CHOLMOD_MAX_CELLS] [SOLVERS]     default 37,74,100 and 500000
 // SOLVERS, a JSON object {"label": {solver settings}, ...}, replaces the four,
 // e.g. '{"PMIS": {"type": "amg", "coarsening": "PMIS", "tolerance": 1e-7}}'.
+//
+// The steps of a run with the AMG set-up reused ("setupReuse", BoomerAmg.hpp):
+//   build/tests/pressureSolveBench steps [N,N,...] [STEPS]     default 37,74,100 and 16
+// amg and pcg+AMG at setupReuse 1, 2, 4, 8 (setupReuseGrowth 1.5) solve STEPS
+// matrices, the surface 1 mm higher each (a slow two-phase run: 0.04-0.1 of a
+// cell a step), each from zero; per step the mean µs per cell (set-ups
+// included) and the mean and largest iterations.
 #include "CaseRunner.hpp"
 #include "TwoPhasePressure.hpp"
 
@@ -61,26 +68,80 @@ Timed timedSolve(linear::LinearSolver& solver, const linear::CsrMatrix& A, std::
     return {stats, seconds(t0)};
 }
 
+std::vector<int> sizesOf(const char* text) {
+    std::vector<int> sizes;
+    std::stringstream list(text);
+    for (std::string n; std::getline(list, n, ',');) sizes.push_back(std::stoi(n));
+    return sizes;
+}
+
+void warmUp() {
+    // MPI and hypre started before the first timing (an OpenMPI singleton: 0.1 s).
+    const auto mesh = testing::box(4, 4, 4, 1.0, 1.0, 1.0);
+    const fvm::LduSystem eq = testing::twoPhasePressure(*mesh, 0.25);
+    linear::CsrMatrix A(*mesh);
+    A.fill(eq);
+    const Dict d = Dict::fromJson(nlohmann::json{{"type", "amg"}}, "bench", "solvers.p_rgh");
+    timedSolve(*registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, d), A, eq.source);
+}
+
+int runSteps(const std::vector<int>& sizes, int steps) {
+    std::printf("two-phase p_rgh, %d steps, the surface 1 mm higher each, to 1e-7 from zero\n\n", steps);
+    std::printf("| cells | solver | setupReuse | us/cell a step | iterations (mean) | iterations (max) |\n"
+                "|---|---|---|---|---|---|\n");
+    for (int n : sizes) {
+        const auto mesh = testing::box(n, n, n, 1.0, 1.0, 1.0);
+        auto step = [&](int k) {  // built again for each solver: 10^6 cells' equations do not all fit
+            testing::TwoPhaseSettings s;
+            s.level += 1e-3 * k;
+            return testing::twoPhasePressure(*mesh, 1.0 / n, s);
+        };
+        const double cells = static_cast<double>(mesh->nCells());
+        for (const char* type : {"amg", "pcg+AMG"}) {
+            for (int reuse : {1, 2, 4, 8}) {
+                nlohmann::json settings = {{"type", "amg"}, {"tolerance", 1e-7}, {"setupReuse", reuse}};
+                if (std::string(type) == "pcg+AMG")
+                    settings = {{"type", "pcg"}, {"preconditioner", "AMG"}, {"tolerance", 1e-7},
+                                {"amg", {{"setupReuse", reuse}}}};
+                linear::CsrMatrix A(*mesh);
+                const fvm::LduSystem start = step(0);
+                A.fill(start);
+                const Dict d = Dict::fromJson(settings, "bench", "solvers.p_rgh");
+                const auto solver = registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, d);
+                timedSolve(*solver, A, start.source);  // the hypre matrix and the first set-up
+                double total = 0.0;
+                int iterations = 0, most = 0;
+                for (int k = 1; k <= steps; ++k) {
+                    const fvm::LduSystem eq = step(k);
+                    A.fill(eq);
+                    const Timed t = timedSolve(*solver, A, eq.source);
+                    total += t.seconds;
+                    iterations += t.stats.iterations;
+                    most = std::max(most, t.stats.iterations);
+                    if (!t.stats.converged) std::printf("(step %d did not converge)\n", k);
+                }
+                std::printf("| %.0f | %s | %d | %.2f | %.1f | %d |\n", cells, type, reuse,
+                            total / steps * 1e6 / cells, static_cast<double>(iterations) / steps, most);
+                std::fflush(stdout);
+            }
+        }
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::vector<int> sizes{37, 74, 100};
-    if (argc > 1) {
-        sizes.clear();
-        std::stringstream list(argv[1]);
-        for (std::string n; std::getline(list, n, ',');) sizes.push_back(std::stoi(n));
+    if (argc > 1 && std::string(argv[1]) == "steps") {
+        verification::plugins();
+        warmUp();
+        return runSteps(argc > 2 ? sizesOf(argv[2]) : std::vector<int>{37, 74, 100}, argc > 3 ? std::stoi(argv[3]) : 16);
     }
+    std::vector<int> sizes{37, 74, 100};
+    if (argc > 1) sizes = sizesOf(argv[1]);
     const double cholmodMaxCells = argc > 2 ? std::stod(argv[2]) : 5e5;
     verification::plugins();  // the block mesh source and the linear solvers
-    {
-        // MPI and hypre started before the first timing (an OpenMPI singleton: 0.1 s).
-        const auto mesh = testing::box(4, 4, 4, 1.0, 1.0, 1.0);
-        const fvm::LduSystem eq = testing::twoPhasePressure(*mesh, 0.25);
-        linear::CsrMatrix A(*mesh);
-        A.fill(eq);
-        const Dict d = Dict::fromJson(nlohmann::json{{"type", "amg"}}, "bench", "solvers.p_rgh");
-        timedSolve(*registry::Registry<linear::LinearSolver>::instance().create({"p_rgh"}, d), A, eq.source);
-    }
+    warmUp();
 
     std::vector<std::pair<std::string, nlohmann::json>> solvers{
         {"amg", {{"type", "amg"}, {"tolerance", 1e-7}}},
