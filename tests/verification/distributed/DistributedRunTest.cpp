@@ -205,11 +205,12 @@ TEST(DistributedRun, DamBreakGivesTheSerialResults) {
 }
 
 // 3-D, with an open roof (the atmosphere's total-pressure and inletOutlet
-// conditions) and a box in the tank; half the case's resolution (6 300 cells).
+// conditions) and a box in the tank; half the case's resolution (6 300
+// cells); p_rgh by pcg with BoomerAMG over the whole distributed matrix.
 TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
     expectSerialResults<TwoPhaseRun>(
         "damBreak3D",
-        with(tightSolvers, {"mesh.refinement=0.5", R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
+        with(tightSolvers, {"mesh.refinement=0.5", R"(solvers.p_rgh={"type":"pcg","preconditioner":"AMG","tolerance":1e-12})",
                             "time.endTime=0.03", "time.writeInterval=0.015", "output.functions=[]"}),
         {"U", "p_rgh", "alpha"}, "damBreak3D");
 }
