@@ -21,6 +21,11 @@ bool inside(const mesh::PolyMesh& mesh, Index c, const Vec3& x, Index& across) {
 }
 }  // namespace
 
+bool cellContains(const mesh::PolyMesh& mesh, Index c, const Vec3& x) {
+    Index across;
+    return inside(mesh, c, x, across);
+}
+
 Index findCell(const mesh::PolyMesh& mesh, const Vec3& x) {
     const auto& C = mesh.geometry().C;
     Index best = 0;

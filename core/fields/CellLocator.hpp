@@ -13,5 +13,8 @@ namespace numels::fields {
 
 /// The cell containing x, or -1 if x is outside the mesh.
 NUMELS_API Index findCell(const mesh::PolyMesh& mesh, const Vec3& x);
+/// True if x lies in cell c: on the inner side of each of its faces, to the
+/// tolerance findCell accepts (so a point on a face lies in both cells).
+NUMELS_API bool cellContains(const mesh::PolyMesh& mesh, Index c, const Vec3& x);
 
 }  // namespace numels::fields

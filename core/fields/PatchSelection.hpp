@@ -10,6 +10,7 @@
 #include "dictionary/Dict.hpp"
 
 #include <optional>
+#include <span>
 #include <regex>
 #include <string>
 #include <vector>
@@ -30,5 +31,11 @@ NUMELS_API std::optional<std::regex> patchPattern(const std::string& text, const
 /// ones (the unsolved direction of a 2-D mesh); naming one of those is an
 /// error, as it carries nothing.
 NUMELS_API std::vector<Index> selectPatches(const mesh::PolyMesh& mesh, const Dict& dict, const std::string& key);
+/// The same by the faces each patch has in `patchSizes` (one per patch): on a
+/// distributed run's local mesh the whole mesh's sizes, so that every rank
+/// selects alike though a patch may have no faces on one. The `halo` patch
+/// of a local mesh is never named nor matched (a whole mesh has none).
+NUMELS_API std::vector<Index> selectPatches(const mesh::PolyMesh& mesh, const Dict& dict, const std::string& key,
+                                            std::span<const Index> patchSizes);
 
 }  // namespace numels::fields

@@ -16,6 +16,7 @@ PatchLoads patchLoads(const mesh::PolyMesh& mesh, std::span<const Index> patches
         const auto& range = mesh.patches()[patch];
         for (Index f = range.start; f < range.start + range.size; ++f) {
             const Index c = owner[f];
+            if (c >= mesh.nOwnedCells()) continue;  // another rank's face (a ghost cell's)
             const Vec3 n = g.Sf[f] / g.magSf[f];
             const Vec3 pressure = (p.boundaryFaceValue(f) - referencePressure) * g.Sf[f];
             const Vec3 slip = U[c] - U.boundaryFaceValue(f);

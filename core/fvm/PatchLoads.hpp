@@ -38,6 +38,8 @@ struct PatchLoads {
 };
 
 /// The loads on `patches` (indices into mesh.patches()); p in Pa, mu in Pa s.
+/// Only faces of owned cells count: on a distributed run's local mesh this
+/// rank's part of the load, which the ranks' sum completes.
 NUMELS_API PatchLoads patchLoads(const mesh::PolyMesh& mesh, std::span<const Index> patches,
                                  const fields::CellField<double>& p, double referencePressure,
                                  const fields::CellField<Vec3>& U, const fields::CellField<double>& mu,
