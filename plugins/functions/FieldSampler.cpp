@@ -1,9 +1,10 @@
 #include "FieldSampler.hpp"
 
+#include "OwnedPointCells.hpp"
 #include "dictionary/Suggest.hpp"
 #include "fields/CellField.hpp"
-#include "fields/CellLocator.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <algorithm>
 
@@ -22,14 +23,13 @@ FieldSampler::FieldSampler(const mesh::PolyMesh& mesh, const fields::FieldStore&
             where.fail("this run has no field \"" + f + "\";" + dictionary::didYouMean(f, known) +
                            "\n  fields of this run: " + dictionary::joinNames(known),
                        "fields");
-    for (std::size_t i = 0; i < points_.size(); ++i) {
-        const Index c = fields::findCell(mesh, points_[i]);
-        if (c < 0)
+    const PointCells located = locatePoints(mesh, points_);
+    for (std::size_t i = 0; i < points_.size(); ++i)
+        if (!located.inMesh[i])
             where.fail("point " + std::to_string(i) + " (" + std::to_string(points_[i].x()) + ", " +
                        std::to_string(points_[i].y()) + ", " + std::to_string(points_[i].z()) +
                        ") is outside the mesh");
-        cells_.push_back(c);
-    }
+    cells_ = located.cell;
 }
 
 std::vector<std::string> FieldSampler::columns() const {
@@ -76,20 +76,34 @@ double FieldSampler::at(std::size_t point, Value value, FaceValue faceValue) con
 }
 
 std::vector<std::vector<double>> FieldSampler::sample() const {
+    // A point another rank holds reads -0.0 here: added to the holder's value
+    // it leaves every value as it is, a zero's sign and a NaN too.
+    auto sampled = [&](std::size_t i, auto value, auto faceValue) {
+        return cells_[i] >= 0 ? at(i, value, faceValue) : -0.0;
+    };
     std::vector<std::vector<double>> values(points_.size());
     for (const auto& name : fields_) {
         if (store_.hasVector(name)) {
             const auto& U = store_.vector(name);
             for (int k = 0; k < 3; ++k)
                 for (std::size_t i = 0; i < points_.size(); ++i)
-                    values[i].push_back(at(i, [&](Index c) { return U[c][k]; },
-                                           [&](Index f) { return U.boundaryFaceValue(f)[k]; }));
+                    values[i].push_back(sampled(i, [&](Index c) { return U[c][k]; },
+                                                [&](Index f) { return U.boundaryFaceValue(f)[k]; }));
         } else {
             const auto& s = store_.scalar(name);
             for (std::size_t i = 0; i < points_.size(); ++i)
-                values[i].push_back(at(i, [&](Index c) { return s[c]; }, [&](Index f) { return s.boundaryFaceValue(f); }));
+                values[i].push_back(
+                    sampled(i, [&](Index c) { return s[c]; }, [&](Index f) { return s.boundaryFaceValue(f); }));
         }
     }
+    const auto& comm = mesh_.communicator();
+    if (!comm.parallel()) return values;
+    std::vector<double> all;
+    for (const auto& v : values) all.insert(all.end(), v.begin(), v.end());
+    comm.sum(all);
+    auto next = all.begin();
+    for (auto& v : values)
+        for (double& x : v) x = *next++;
     return values;
 }
 

@@ -8,7 +8,9 @@
 //            neighbours, so a bounded field (alpha) reads no 1.19 beside a
 //            cell of 0.999; still second order where the field is smooth.
 // The gradient is computed in the sampled cells only. Columns are per
-// component for vectors (U_x, U_y, U_z).
+// component for vectors (U_x, U_y, U_z). On a distributed run the rank that
+// owns a point's cell (OwnedPointCells.hpp) samples it and every rank gets
+// its value; construction and sample() are collective there.
 #include "fields/FieldStore.hpp"
 #include "dictionary/Dict.hpp"
 #include "mesh/PolyMesh.hpp"
@@ -27,7 +29,7 @@ public:
 
     /// Column names: field or field_x/_y/_z, then `suffix(i)` for point i.
     std::vector<std::string> columns() const;
-    /// Values per point: for each field, 1 or 3 components.
+    /// Values per point: for each field, 1 or 3 components; on every rank.
     std::vector<std::vector<double>> sample() const;
     const std::vector<Vec3>& points() const { return points_; }
     /// The "interpolation" key, for the functions' parameter specs.
@@ -41,7 +43,7 @@ private:
     const fields::FieldStore& store_;
     std::vector<std::string> fields_;
     std::vector<Vec3> points_;
-    std::vector<Index> cells_;
+    std::vector<Index> cells_;  ///< per point: its cell, or -1 where another rank samples it
     Interpolation interpolation_;
 };
 

@@ -1,13 +1,16 @@
 #include "Forces.hpp"
 
+#include "OwnedFaces.hpp"
 #include "dictionary/Suggest.hpp"
 #include "fields/CellField.hpp"
 #include "fields/FieldStore.hpp"
 #include "fields/PatchSelection.hpp"
 #include "fvm/PatchLoads.hpp"
+#include "parallel/Communicator.hpp"
 #include "registry/Registrar.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <type_traits>
 
@@ -48,7 +51,7 @@ ParamSpec Forces::parameters() {
 }
 
 Forces::Forces(const algorithm::FunctionContext& context, const Dict& dict)
-    : mesh_(context.mesh), patches_(fields::selectPatches(context.mesh, dict, "patches")),
+    : mesh_(context.mesh), patches_(fields::selectPatches(context.mesh, dict, "patches", wholePatchSizes(context.mesh))),
       p_(namedField<double>(context.fields, dict, "pressureField", "pressure")),
       U_(namedField<Vec3>(context.fields, dict, "velocityField", "velocity")),
       mu_(namedField<double>(context.fields, dict, "viscosityField", "dynamic viscosity")),
@@ -77,9 +80,17 @@ void Forces::execute(double time, bool) {
             for (const char* k : {"_x", "_y", "_z"}) columns.push_back(quantity + std::string(k) + unit);
         }
         for (const auto& d : directions_) columns.push_back(d.name + " [N]");
-        history_ = std::make_unique<io::CsvHistory>(file_, columns, resumeAfter_);
+        history_ = std::make_unique<MasterHistory>(mesh_.communicator(), file_, columns, resumeAfter_);
     }
-    const fvm::PatchLoads loads = fvm::patchLoads(mesh_, patches_, p_, referencePressure_, U_, mu_, centre_);
+    fvm::PatchLoads loads = fvm::patchLoads(mesh_, patches_, p_, referencePressure_, U_, mu_, centre_);
+    if (mesh_.communicator().parallel()) {  // this rank's faces' part, completed by the other ranks'
+        const std::array<Vec3*, 4> parts{&loads.pressureForce, &loads.viscousForce, &loads.pressureMoment,
+                                         &loads.viscousMoment};
+        std::vector<double> sums;
+        for (const Vec3* v : parts) sums.insert(sums.end(), {v->x(), v->y(), v->z()});
+        mesh_.communicator().sum(sums);
+        for (std::size_t i = 0; i < parts.size(); ++i) *parts[i] = Vec3(sums[3 * i], sums[3 * i + 1], sums[3 * i + 2]);
+    }
     const Vec3 force = loads.pressureForce + loads.viscousForce;
     std::vector<double> row{time};
     for (const Vec3& v : {loads.pressureForce, loads.viscousForce, force, loads.pressureMoment, loads.viscousMoment,

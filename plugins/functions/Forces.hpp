@@ -6,12 +6,14 @@
 // as boundary keys. One row a step in output/history/<name>.csv: "t [s]",
 // the pressure, viscous and total force "Fp_x [N]" ... "F_z [N]", their
 // moments "Mp_x [N m]" ... "M_z [N m]", then the total force along each of
-// `directions` ("drag [N]").
+// `directions` ("drag [N]"). On a distributed run each rank sums the patch
+// faces of its owned cells, the ranks' loads are added, and rank 0 writes
+// the file; patches are chosen by the whole mesh's faces, alike on every rank.
 //   {"type": "forces", "name": "hull", "patches": ["hull", ".*Fin"], "centreOfRotation": [2.1, 0, 0.3],
 //    "directions": {"drag": [-1, 0, 0], "lift": [0, 0, 1]}}
-#include "algorithm/FunctionObject.hpp"
+#include "MasterHistory.hpp"
 #include "Types.hpp"
-#include "io/CsvHistory.hpp"
+#include "algorithm/FunctionObject.hpp"
 
 #include <memory>
 #include <optional>
@@ -46,7 +48,7 @@ private:
     std::vector<Direction> directions_;
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    std::unique_ptr<MasterHistory> history_;
 };
 
 }  // namespace numels::functions

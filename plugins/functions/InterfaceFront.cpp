@@ -3,10 +3,12 @@
 #include "ScalarFieldKey.hpp"
 #include "fields/CellField.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 #include "registry/Registrar.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace numels::functions {
@@ -30,6 +32,7 @@ InterfaceFront::InterfaceFront(const algorithm::FunctionContext& context, const 
     if (direction_.norm() == 0) dict.fail("expected a non-zero direction", "direction");
     direction_.normalize();
     const auto& g = mesh_.geometry();
+    const auto& comm = mesh_.communicator();
     const bool band = dict.has("bandPoint") || dict.has("bandNormal") || dict.has("bandHalfWidth");
     for (const char* key : {"bandPoint", "bandNormal", "bandHalfWidth"})
         if (band && !dict.has(key))
@@ -43,24 +46,29 @@ InterfaceFront::InterfaceFront(const algorithm::FunctionContext& context, const 
         if (normal.norm() == 0) dict.fail("expected a non-zero normal", "bandNormal");
         if (!(halfWidth >= 0)) dict.fail("expected a half-width >= 0", "bandHalfWidth");
         normal.normalize();
-        for (Index c = 0; c < mesh_.nCells(); ++c)
+        for (Index c = 0; c < mesh_.nOwnedCells(); ++c)
             if (std::abs((g.C[c] - point).dot(normal)) <= halfWidth) cells_.push_back(c);
-        if (cells_.empty()) dict.fail("no cell centre lies within the band", "bandHalfWidth");
+        if (comm.sum(static_cast<std::int64_t>(cells_.size())) == 0)
+            dict.fail("no cell centre lies within the band", "bandHalfWidth");
     } else {
-        for (Index c = 0; c < mesh_.nCells(); ++c) cells_.push_back(c);
+        for (Index c = 0; c < mesh_.nOwnedCells(); ++c) cells_.push_back(c);
     }
+    // Of faces that face direction equally, the first of the whole mesh's
+    // order, as a serial run finds them; a local mesh numbers faces its own way.
+    const auto* partition = mesh_.partition();
+    auto globalFace = [&](Index f) { return partition ? partition->globalFace[f] : f; };
     aheadFace_.assign(mesh_.nCells(), -1);
     std::vector<double> facing(mesh_.nCells(), -std::numeric_limits<double>::infinity());
+    auto offer = [&](Index c, Index f, double along) {
+        if (along > facing[c] || (along == facing[c] && globalFace(f) < globalFace(aheadFace_[c]))) {
+            facing[c] = along;
+            aheadFace_[c] = f;
+        }
+    };
     for (Index f = 0; f < mesh_.nFaces(); ++f) {
         const double along = g.Sf[f].dot(direction_) / g.magSf[f];  // out of the owner
-        if (along > facing[mesh_.owner()[f]]) {
-            facing[mesh_.owner()[f]] = along;
-            aheadFace_[mesh_.owner()[f]] = f;
-        }
-        if (f < mesh_.nInternalFaces() && -along > facing[mesh_.neighbour()[f]]) {
-            facing[mesh_.neighbour()[f]] = -along;
-            aheadFace_[mesh_.neighbour()[f]] = f;
-        }
+        offer(mesh_.owner()[f], f, along);
+        if (f < mesh_.nInternalFaces()) offer(mesh_.neighbour()[f], f, -along);
     }
 }
 
@@ -90,12 +98,14 @@ double InterfaceFront::front() const {
     double furthest = -std::numeric_limits<double>::infinity();
     for (Index c : cells_)
         if (alpha[c] >= threshold_) furthest = std::max(furthest, reach(alpha, c));
+    furthest = mesh_.communicator().max(furthest);
     return std::isfinite(furthest) ? furthest : std::numeric_limits<double>::quiet_NaN();
 }
 
 void InterfaceFront::execute(double time, bool) {
     if (!history_)  // opened on first use, so that `numels check` writes nothing
-        history_ = std::make_unique<io::CsvHistory>(file_, std::vector<std::string>{"t [s]", "front [m]"}, resumeAfter_);
+        history_ = std::make_unique<MasterHistory>(mesh_.communicator(), file_,
+                                                   std::vector<std::string>{"t [s]", "front [m]"}, resumeAfter_);
     history_->row({time, front()});
 }
 

@@ -12,12 +12,14 @@
 // for a sharp step in exact volume fractions it lies within 0.086 of a cell
 // of the step. Not a number when no cell reaches the threshold. Positions
 // are the mesh's own (as probes use). One row a step in
-// output/history/<name>.csv: "t [s]", "front [m]".
+// output/history/<name>.csv: "t [s]", "front [m]". On a distributed run
+// each rank searches its owned cells (their neighbours ahead are there as
+// ghosts), the furthest reach is the ranks' maximum, rank 0 writes the file.
 //   {"type": "interfaceFront", "name": "surge", "bandPoint": [0, 0, 0], "bandNormal": [0, 1, 0],
 //    "bandHalfWidth": 0.01}
-#include "algorithm/FunctionObject.hpp"
+#include "MasterHistory.hpp"
 #include "Types.hpp"
-#include "io/CsvHistory.hpp"
+#include "algorithm/FunctionObject.hpp"
 
 #include <memory>
 #include <optional>
@@ -46,11 +48,11 @@ private:
     std::string field_;
     Vec3 direction_;
     double threshold_;
-    std::vector<Index> cells_;      ///< the cells searched (all, or those in the band)
-    std::vector<Index> aheadFace_;  ///< per cell of the mesh: its face that faces direction most
+    std::vector<Index> cells_;      ///< the owned cells searched (all, or those in the band)
+    std::vector<Index> aheadFace_;  ///< per cell of the local mesh: its face that faces direction most
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    std::unique_ptr<MasterHistory> history_;
 };
 
 }  // namespace numels::functions

@@ -15,10 +15,12 @@
 // interior points moved by up to 0.3 of the spacing. Spray or air below the
 // surface lower h, and a solid the line crosses counts as air.
 // One row a step in output/history/<name>.csv: "t [s]", "h@0 [m]", ...
+// On a distributed run each rank integrates the lines over its owned cells,
+// the ranks' integrals are added, and rank 0 writes the file.
 //   {"type": "interfaceHeight", "name": "gauges", "points": [[0.5, 0, 0.005], [1.0, 0, 0.005]]}
 #include "LineCrossing.hpp"
+#include "MasterHistory.hpp"
 #include "algorithm/FunctionObject.hpp"
-#include "io/CsvHistory.hpp"
 
 #include <memory>
 #include <optional>
@@ -33,13 +35,14 @@ public:
     void execute(double time, bool writeTime) override;
 
 private:
+    const parallel::Communicator& communicator_;
     const fields::FieldStore& store_;
     std::string field_;
-    std::vector<LineCrossing> gauges_;
+    std::vector<LineCrossing> gauges_;  ///< the lines in the owned cells
     std::vector<double> bottom_;  ///< up . x_bottom of each gauge [m]
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    std::unique_ptr<MasterHistory> history_;
 };
 
 }  // namespace numels::functions

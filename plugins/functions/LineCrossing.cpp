@@ -52,7 +52,7 @@ LineCrossing crossCells(const mesh::PolyMesh& mesh, const Vec3& point, const Vec
     LineCrossing crossing;
     crossing.lowest = std::numeric_limits<double>::infinity();
     std::vector<fields::Tetrahedron> tets;
-    for (Index c = 0; c < mesh.nCells(); ++c) {
+    for (Index c = 0; c < mesh.nOwnedCells(); ++c) {
         // Only cells whose bounding sphere about C the line meets.
         double radius = 0;
         for (Index f : mesh.cellFaces()[c])

@@ -5,6 +5,8 @@
 // runs in a face between two tetrahedra (a gauge at a cell centre's x on a
 // uniform 2-D mesh does) is counted once: it is taken as moved an
 // infinitesimal step along a fixed oblique vector, which puts it on one side.
+// On a distributed run's local mesh only the owned cells are followed: the
+// rank's part of the line, the ranks' parts adding up to the whole.
 #include "Types.hpp"
 
 #include <vector>
@@ -20,9 +22,9 @@ struct LineCrossing {
         Index cell;
         double length;  ///< [m]
     };
-    std::vector<Piece> pieces;  ///< one per crossed cell, by cell index
-    double lowest = 0;          ///< the smallest l of x = point + l direction in the mesh
-    bool hitsMesh = false;
+    std::vector<Piece> pieces;  ///< one per crossed owned cell, by cell index
+    double lowest = 0;          ///< the smallest l of x = point + l direction in those cells
+    bool hitsMesh = false;      ///< some owned cell is crossed
 };
 
 /// The crossing of the line through `point` along the unit vector `direction`.

@@ -1,5 +1,7 @@
 #include "LineSample.hpp"
 
+#include "OnMaster.hpp"
+#include "parallel/Communicator.hpp"
 #include "registry/Registrar.hpp"
 
 #include <algorithm>
@@ -20,7 +22,8 @@ ParamSpec LineSample::parameters() {
 }
 
 LineSample::LineSample(const algorithm::FunctionContext& context, const Dict& dict)
-    : name_(dict.get<std::string>("name")), folder_(context.outputDir / name_), start_(dict.get<Vec3>("start")) {
+    : name_(dict.get<std::string>("name")), folder_(context.outputDir / name_), start_(dict.get<Vec3>("start")),
+      communicator_(context.mesh.communicator()) {
     const Vec3 end = dict.get<Vec3>("end");
     const int n = dict.get<int>("nPoints");
     if (n < 2) dict.fail("expected at least 2 points", "nPoints");
@@ -36,20 +39,22 @@ LineSample::LineSample(const algorithm::FunctionContext& context, const Dict& di
 
 void LineSample::execute(double time, bool writeTime) {
     if (!writeTime) return;
-    std::filesystem::create_directories(folder_);
-    char stamp[64];
-    std::snprintf(stamp, sizeof(stamp), "%.6g", time);
-    std::ofstream out(folder_ / (name_ + "_" + stamp + ".csv"));
-    out << "distance [m],x [m],y [m],z [m]";
-    for (const auto& c : sampler_->columns()) out << ',' << c;
-    out << '\n' << std::setprecision(10);
     const auto values = sampler_->sample();
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        const Vec3& x = sampler_->points()[i];
-        out << (x - start_).norm() << ',' << x.x() << ',' << x.y() << ',' << x.z();
-        for (double v : values[i]) out << ',' << v;
-        out << '\n';
-    }
+    onMaster(communicator_, [&] {
+        std::filesystem::create_directories(folder_);
+        char stamp[64];
+        std::snprintf(stamp, sizeof(stamp), "%.6g", time);
+        std::ofstream out(folder_ / (name_ + "_" + stamp + ".csv"));
+        out << "distance [m],x [m],y [m],z [m]";
+        for (const auto& c : sampler_->columns()) out << ',' << c;
+        out << '\n' << std::setprecision(10);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            const Vec3& x = sampler_->points()[i];
+            out << (x - start_).norm() << ',' << x.x() << ',' << x.y() << ',' << x.z();
+            for (double v : values[i]) out << ',' << v;
+            out << '\n';
+        }
+    });
 }
 
 namespace {

@@ -1,7 +1,8 @@
 #pragma once
 // lineSample: field values at evenly spaced points along a line at every
 // write time, one CSV per time: output/<name>/<name>_<time>.csv with
-// distance, x, y, z and the fields.
+// distance, x, y, z and the fields. On a distributed run each point is
+// sampled by the rank that holds it and rank 0 writes the file.
 //   {"type": "lineSample", "name": "verticalCentreline", "fields": ["U"],
 //    "start": [0.5, 0, 0.005], "end": [0.5, 1, 0.005], "nPoints": 129}
 #include "FieldSampler.hpp"
@@ -21,6 +22,7 @@ private:
     std::string name_;
     std::filesystem::path folder_;
     Vec3 start_;
+    const parallel::Communicator& communicator_;
     std::unique_ptr<FieldSampler> sampler_;
 };
 

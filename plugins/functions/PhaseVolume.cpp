@@ -3,6 +3,7 @@
 #include "ScalarFieldKey.hpp"
 #include "fields/CellField.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "parallel/Communicator.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cstdlib>
@@ -34,12 +35,15 @@ std::optional<double> PhaseVolume::resumedFirstVolume() const {
 void PhaseVolume::execute(double time, bool) {
     const auto& alpha = store_.scalar(field_);
     const auto& V = mesh_.geometry().V;
+    const auto& comm = mesh_.communicator();
     double volume = 0;
-    for (Index c = 0; c < mesh_.nCells(); ++c) volume += alpha[c] * V[c];
+    for (Index c = 0; c < mesh_.nOwnedCells(); ++c) volume += alpha[c] * V[c];
+    volume = comm.sum(volume);
     if (!history_) {  // opened on first use, so that `numels check` writes nothing
-        history_ = std::make_unique<io::CsvHistory>(
-            file_, std::vector<std::string>{"t [s]", field_ + " volume [m3]", "relative change"}, resumeAfter_);
-        const auto resumed = resumeAfter_ ? resumedFirstVolume() : std::nullopt;
+        history_ = std::make_unique<MasterHistory>(
+            comm, file_, std::vector<std::string>{"t [s]", field_ + " volume [m3]", "relative change"}, resumeAfter_);
+        // Only rank 0's row is written, so only rank 0 reads the file it resumes.
+        const auto resumed = resumeAfter_ && comm.master() ? resumedFirstVolume() : std::nullopt;
         firstVolume_ = resumed ? *resumed : volume;
     }
     const double change =

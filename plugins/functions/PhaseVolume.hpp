@@ -5,10 +5,11 @@
 // a step in output/history/<name>.csv: "t [s]", "<field> volume [m3]",
 // "relative change". A restarted run takes V_0 from the history it resumes,
 // so its column continues the one of the run that stopped (to the 12
-// digits the history keeps).
+// digits the history keeps). On a distributed run each rank sums its owned
+// cells, the ranks' sums are added, and rank 0 writes the file.
 //   {"type": "phaseVolume", "name": "water"}                  // field alpha
+#include "MasterHistory.hpp"
 #include "algorithm/FunctionObject.hpp"
-#include "io/CsvHistory.hpp"
 
 #include <memory>
 #include <optional>
@@ -30,7 +31,7 @@ private:
     std::string field_;
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    std::unique_ptr<MasterHistory> history_;
     double firstVolume_ = 0;
 };
 

@@ -24,7 +24,7 @@ Probes::Probes(const algorithm::FunctionContext& context, const Dict& dict)
     : sampler_(context.mesh, context.fields, dict.get<std::vector<std::string>>("fields"), readPoints(dict, "points"),
                dict),
       file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")),
-      resumeAfter_(context.resumeAfter) {}
+      resumeAfter_(context.resumeAfter), communicator_(context.mesh.communicator()) {}
 
 void Probes::execute(double time, bool) {
     if (!history_) {  // opened on first use, so that `numels check` writes nothing
@@ -32,7 +32,7 @@ void Probes::execute(double time, bool) {
         const auto names = sampler_.columns();
         for (std::size_t i = 0; i < sampler_.points().size(); ++i)
             for (const auto& n : names) columns.push_back(n + "@" + std::to_string(i));
-        history_ = std::make_unique<io::CsvHistory>(file_, columns, resumeAfter_);
+        history_ = std::make_unique<MasterHistory>(communicator_, file_, columns, resumeAfter_);
     }
     std::vector<double> row{time};
     for (const auto& values : sampler_.sample()) row.insert(row.end(), values.begin(), values.end());

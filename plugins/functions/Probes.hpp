@@ -1,10 +1,12 @@
 #pragma once
 // probes: field values at fixed points every time step, one row a step in
-// output/history/<name>.csv ("t [s]", then e.g. "U_x@1", ...).
+// output/history/<name>.csv ("t [s]", then e.g. "U_x@1", ...). On a
+// distributed run each point is sampled by the rank that holds it and rank 0
+// writes the file.
 //   {"type": "probes", "name": "centre", "fields": ["U", "p"], "points": [[0.5, 0.5, 0.005]]}
 #include "FieldSampler.hpp"
+#include "MasterHistory.hpp"
 #include "algorithm/FunctionObject.hpp"
-#include "io/CsvHistory.hpp"
 
 #include <memory>
 #include <optional>
@@ -21,7 +23,8 @@ private:
     FieldSampler sampler_;
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    const parallel::Communicator& communicator_;
+    std::unique_ptr<MasterHistory> history_;
 };
 
 /// A list of 3-vectors from a dictionary key (points of probes).

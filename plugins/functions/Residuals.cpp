@@ -2,6 +2,7 @@
 
 #include "fields/FieldStore.hpp"
 #include "linear/LinearSolver.hpp"
+#include "mesh/PolyMesh.hpp"
 #include "registry/Registrar.hpp"
 
 namespace numels::functions {
@@ -14,7 +15,7 @@ ParamSpec Residuals::parameters() {
 
 Residuals::Residuals(const algorithm::FunctionContext& context, const Dict& dict)
     : fields_(context.fields), file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")),
-      resumeAfter_(context.resumeAfter) {
+      resumeAfter_(context.resumeAfter), communicator_(context.mesh.communicator()) {
     equations_ = dict.has("equations") ? dict.get<std::vector<std::string>>("equations") : fields_.equationNames();
     if (equations_.empty()) dict.fail("this run solves no linear equations, so it has no residuals");
     try {
@@ -29,7 +30,7 @@ void Residuals::execute(double time, bool) {
         std::vector<std::string> columns{"t [s]"};
         for (const auto& e : equations_)
             for (const char* what : {" iterations", " initial residual", " final residual"}) columns.push_back(e + what);
-        history_ = std::make_unique<io::CsvHistory>(file_, columns, resumeAfter_);
+        history_ = std::make_unique<MasterHistory>(communicator_, file_, columns, resumeAfter_);
     }
     std::vector<double> row{time};
     for (const auto& e : equations_) {

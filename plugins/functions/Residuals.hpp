@@ -5,9 +5,11 @@
 // normalised residual of the initial guess and of the solution, of the
 // step's last solve (for U: the last component of the last outer corrector).
 //   {"type": "residuals", "name": "residuals", "equations": ["U", "p"]}
-// Without "equations", every equation of the run.
+// Without "equations", every equation of the run. On a distributed run the
+// solves' statistics are the whole system's, alike on every rank; rank 0
+// writes them.
+#include "MasterHistory.hpp"
 #include "algorithm/FunctionObject.hpp"
-#include "io/CsvHistory.hpp"
 
 #include <optional>
 #include <memory>
@@ -26,7 +28,8 @@ private:
     std::vector<std::string> equations_;
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    const parallel::Communicator& communicator_;
+    std::unique_ptr<MasterHistory> history_;
 };
 
 }  // namespace numels::functions

@@ -5,11 +5,13 @@
 // surfaceFieldValue with sum(phi) and areaAverage). One row a step in
 // output/history/<name>.csv: "t [s]", then per patch "<patch> flux [m3/s]"
 // and "<patch> <field>" (vectors by component). An inlet/outlet balance,
-// a pressure drop, a mean outlet velocity.
+// a pressure drop, a mean outlet velocity. On a distributed run each rank
+// sums the patch faces of its owned cells (OwnedFaces.hpp), the ranks' sums
+// are added before the means are taken, and rank 0 writes the file.
 //   {"type": "surfaceFieldValue", "name": "ends", "patches": ["inlet", "outlet"], "fields": ["p", "U"]}
-#include "algorithm/FunctionObject.hpp"
+#include "MasterHistory.hpp"
 #include "Types.hpp"
-#include "io/CsvHistory.hpp"
+#include "algorithm/FunctionObject.hpp"
 
 #include <memory>
 #include <optional>
@@ -30,7 +32,7 @@ private:
     std::vector<std::string> fields_;
     std::filesystem::path file_;
     std::optional<double> resumeAfter_;
-    std::unique_ptr<io::CsvHistory> history_;
+    std::unique_ptr<MasterHistory> history_;
 };
 
 }  // namespace numels::functions
