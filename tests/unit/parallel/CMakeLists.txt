@@ -1,14 +1,18 @@
 # Distributed runs (core/parallel, plugins/decomposition, plugins/communicator):
 # local meshes of every rank built in one process, and the communicator and
-# halo exchange under mpirun on 1, 2 and 4 ranks (oversubscribed).
+# halo exchange, and the function objects (plugins/functions) under mpirun on
+# 1, 2 and 4 ranks (oversubscribed).
 numels_add_unit_test(NAME test_parallel
   SOURCES LocalMeshTest.cpp
   LIBRARIES numels_mesh_objects numels_decomposition_objects)
 
-add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp FieldGatherTest.cpp)
+add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp FieldGatherTest.cpp
+                                 FunctionObjectsMpiTest.cpp)
 target_link_libraries(test_parallel_mpi PRIVATE numels_core GTest::gtest GTest::gtest_main numels_mesh_objects
                                                 numels_decomposition_objects numels_communicator_objects
-                                                numels_linear_objects)
+                                                numels_linear_objects numels_functions_objects numels_boundary_objects)
+target_include_directories(test_parallel_mpi PRIVATE ${PROJECT_SOURCE_DIR}/plugins/functions
+                                                     ${PROJECT_SOURCE_DIR}/tests/unit/functions)
 target_compile_options(test_parallel_mpi PRIVATE ${NUMELS_WARNINGS})
 set_target_properties(test_parallel_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 find_program(NUMELS_MPIEXEC NAMES mpiexec mpirun)
