@@ -13,9 +13,11 @@
 // the history column's largest magnitude, at least 1e-6; the shear flow at
 // 1e-7, see its test):
 //   * every field written at the end (U, p or p_rgh, alpha), gathered to rank 0;
-//   * every column of the mode's history but the solvers' iteration counts and
-//     residuals and the continuity error (which measure the solvers'
-//     convergence, not the flow);
+//   * every column of every CSV file (the mode's history and those of the
+//     cases' function objects: line samples, probes, gauges; these against
+//     at least a hundredth of the file's largest value) but the solvers'
+//     iteration counts and residuals and the continuity error (which
+//     measure the solvers' convergence, not the flow);
 //   * the same file names under output/ (rank 0 writes what one process does).
 #include "CaseRunner.hpp"
 #include "TestFolder.hpp"
@@ -75,12 +77,20 @@ bool measuresTheSolver(const std::string& column) {
     return false;
 }
 
-void expectSameHistory(const fs::path& serial, const fs::path& distributed, double tolerance) {
+/// The CSV files agree column by column. `sampled` files (a function
+/// object's samples of a field) measure a column against at least a
+/// hundredth of the file's largest value: a sample small beside the field it
+/// samples (U_y on the cavity's vertical centreline) carries the field's error.
+void expectSameCsv(const fs::path& serial, const fs::path& distributed, double tolerance, bool sampled) {
     SCOPED_TRACE(distributed.string());
     const Csv a = readCsv(serial), b = readCsv(distributed);
     ASSERT_EQ(a.columns, b.columns);
     ASSERT_EQ(a.rows.size(), b.rows.size());
-    ASSERT_GT(a.rows.size(), 3u);
+    ASSERT_GE(a.rows.size(), 3u);
+    double fileScale = 0;
+    for (const auto& row : a.rows)
+        for (double v : row) fileScale = std::max(fileScale, std::abs(v));
+    const double floor = sampled ? std::max(1e-6, 1e-2 * fileScale) : 1e-6;
     int compared = 0;
     for (std::size_t k = 0; k < a.columns.size(); ++k) {
         if (measuresTheSolver(a.columns[k])) continue;
@@ -90,11 +100,11 @@ void expectSameHistory(const fs::path& serial, const fs::path& distributed, doub
             diff = std::max(diff, std::abs(a.rows[i][k] - b.rows[i][k]));
         }
         // Columns that are round-off themselves (alphaMin, the relative volume
-        // change, both about 1e-16) are measured against 1e-6 instead.
-        EXPECT_LE(diff, tolerance * std::max(scale, 1e-6)) << "column " << a.columns[k];
+        // change, both about 1e-16) are measured against the floor instead.
+        EXPECT_LE(diff, tolerance * std::max(scale, floor)) << "column " << a.columns[k];
         ++compared;
     }
-    EXPECT_GE(compared, 3);
+    EXPECT_GE(compared, sampled ? 1 : 3);  // a residuals history has only its time left
 }
 
 std::set<fs::path> filesUnder(const fs::path& dir) {
@@ -153,7 +163,8 @@ void expectSerialResults(const std::string& caseName, std::vector<std::string> s
     std::set<fs::path> a = filesUnder(serialOut), b = filesUnder(out);
     EXPECT_EQ(a, b);
     for (const auto& f : a)
-        if (f.parent_path() == "history" && b.count(f)) expectSameHistory(serialOut / f, out / f, tolerance);
+        if (f.extension() == ".csv" && b.count(f))
+            expectSameCsv(serialOut / f, out / f, tolerance, f != fs::path("history") / (serial->loop->mode().historyName() + ".csv"));
 }
 
 const std::vector<std::string> tightSolvers{
@@ -174,7 +185,7 @@ TEST(DistributedRun, CavityGivesTheSerialResults) {
             "cavity",
             {"mesh.blocks.0.cells=[24,24,1]", R"(solvers.U={"type":"bicgstab","tolerance":1e-12})",
              R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.2",
-             "time.writeInterval=0.1", "output.functions=[]", d},
+             "time.writeInterval=0.1", d},
             {"U", "p"}, "cavity-" + std::to_string(&d - decompositions.data()));
     }
 }
@@ -187,7 +198,7 @@ TEST(DistributedRun, PeriodicTaylorGreenGivesTheSerialResults) {
         expectSerialResults<FlowRun>(
             "taylorGreen",
             {"mesh.blocks.0.cells=[16,16,1]", R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
-             "time.endTime=0.1", "time.writeInterval=0.05", "output.functions=[]", d},
+             "time.endTime=0.1", "time.writeInterval=0.05", d},
             {"U", "p"}, "taylorGreen-" + std::to_string(&d - decompositions.data()));
     }
 }
@@ -199,7 +210,7 @@ TEST(DistributedRun, DamBreakGivesTheSerialResults) {
             "damBreak",
             with(tightSolvers, {"mesh.blocks.0.cells=[40,15,1]",
                                 R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
-                                "time.endTime=0.05", "time.writeInterval=0.025", "output.functions=[]", d}),
+                                "time.endTime=0.05", "time.writeInterval=0.025", d}),
             {"U", "p_rgh", "alpha"}, "damBreak-" + std::to_string(&d - decompositions.data()));
     }
 }
@@ -211,7 +222,7 @@ TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
     expectSerialResults<TwoPhaseRun>(
         "damBreak3D",
         with(tightSolvers, {"mesh.refinement=0.5", R"(solvers.p_rgh={"type":"pcg","preconditioner":"AMG","tolerance":1e-12})",
-                            "time.endTime=0.03", "time.writeInterval=0.015", "output.functions=[]"}),
+                            "time.endTime=0.03", "time.writeInterval=0.015"}),
         {"U", "p_rgh", "alpha"}, "damBreak3D");
 }
 
@@ -226,7 +237,7 @@ TEST(DistributedRun, ShearFlowGivesTheSerialResults) {
         expectSerialResults<AlphaRun>(
             "shearFlow",
             {"mesh.blocks.0.cells=[32,32,1]", R"(solvers.alpha={"tolerance":1e-12,"maxIterations":200})",
-             "time.endTime=0.1", "time.writeInterval=0.05", "output.functions=[]", d},
+             "time.endTime=0.1", "time.writeInterval=0.05", d},
             {"alpha"}, "shearFlow-" + std::to_string(&d - decompositions.data()), 1e-7);
     }
 }
