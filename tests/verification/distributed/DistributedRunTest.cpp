@@ -45,32 +45,6 @@ namespace fs = std::filesystem;
 
 constexpr double defaultTolerance = 1e-8;
 
-struct Csv {
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> rows;
-};
-
-Csv readCsv(const fs::path& file) {
-    Csv csv;
-    std::ifstream in(file);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::stringstream ss(line);
-        std::string cell;
-        std::vector<std::string> cells;
-        while (std::getline(ss, cell, ',')) cells.push_back(cell);
-        if (csv.columns.empty()) {
-            csv.columns = cells;
-            continue;
-        }
-        std::vector<double> row;
-        for (const auto& c : cells) row.push_back(std::stod(c));
-        csv.rows.push_back(row);
-    }
-    return csv;
-}
-
 bool measuresTheSolver(const std::string& column) {
     for (const char* word : {"iterations", "residual", "continuity"})
         if (column.find(word) != std::string::npos) return true;
@@ -83,7 +57,7 @@ bool measuresTheSolver(const std::string& column) {
 /// samples (U_y on the cavity's vertical centreline) carries the field's error.
 void expectSameCsv(const fs::path& serial, const fs::path& distributed, double tolerance, bool sampled) {
     SCOPED_TRACE(distributed.string());
-    const Csv a = readCsv(serial), b = readCsv(distributed);
+    const auto a = ReferenceTable::read(serial), b = ReferenceTable::read(distributed);
     ASSERT_EQ(a.columns, b.columns);
     ASSERT_EQ(a.rows.size(), b.rows.size());
     ASSERT_GE(a.rows.size(), 3u);
@@ -171,6 +145,7 @@ const std::vector<std::string> tightSolvers{
     R"(solvers.U={"type":"bicgstab","tolerance":1e-12})",
     R"(solvers.alpha={"tolerance":1e-12,"maxIterations":200})"};
 
+
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
@@ -178,41 +153,44 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 const std::vector<std::string> decompositions{R"(decomposition="metis")", R"(decomposition={"type":"simple"})"};
 
-TEST(DistributedRun, CavityGivesTheSerialResults) {
-    for (const auto& d : decompositions) {
-        SCOPED_TRACE(d);
-        expectSerialResults<FlowRun>(
-            "cavity",
-            {"mesh.blocks.0.cells=[24,24,1]", R"(solvers.U={"type":"bicgstab","tolerance":1e-12})",
-             R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.2",
-             "time.writeInterval=0.1", d},
-            {"U", "p"}, "cavity-" + std::to_string(&d - decompositions.data()));
+/// expectSerialResults once with each decomposition, in folders <case>-0, <case>-1.
+template <class Run>
+void expectSerialResultsOnEachDecomposition(const std::string& caseName, const std::vector<std::string>& set,
+                                            const std::vector<std::string>& fields,
+                                            double tolerance = defaultTolerance) {
+    for (std::size_t i = 0; i < decompositions.size(); ++i) {
+        SCOPED_TRACE(decompositions[i]);
+        expectSerialResults<Run>(caseName, with(set, {decompositions[i]}), fields, caseName + "-" + std::to_string(i),
+                                 tolerance);
     }
+}
+
+TEST(DistributedRun, CavityGivesTheSerialResults) {
+    expectSerialResultsOnEachDecomposition<FlowRun>(
+        "cavity",
+        {"mesh.blocks.0.cells=[24,24,1]", R"(solvers.U={"type":"bicgstab","tolerance":1e-12})",
+         R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.2",
+         "time.writeInterval=0.1"},
+        {"U", "p"});
 }
 
 // Both periodic pairs cut by the decomposition: a pair's faces are internal
 // faces of the whole mesh, and so faces between two ranks like any other.
 TEST(DistributedRun, PeriodicTaylorGreenGivesTheSerialResults) {
-    for (const auto& d : decompositions) {
-        SCOPED_TRACE(d);
-        expectSerialResults<FlowRun>(
-            "taylorGreen",
-            {"mesh.blocks.0.cells=[16,16,1]", R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
-             "time.endTime=0.1", "time.writeInterval=0.05", d},
-            {"U", "p"}, "taylorGreen-" + std::to_string(&d - decompositions.data()));
-    }
+    expectSerialResultsOnEachDecomposition<FlowRun>(
+        "taylorGreen",
+        {"mesh.blocks.0.cells=[16,16,1]", R"(solvers.p={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
+         "time.endTime=0.1", "time.writeInterval=0.05"},
+        {"U", "p"});
 }
 
 TEST(DistributedRun, DamBreakGivesTheSerialResults) {
-    for (const auto& d : decompositions) {
-        SCOPED_TRACE(d);
-        expectSerialResults<TwoPhaseRun>(
-            "damBreak",
-            with(tightSolvers, {"mesh.blocks.0.cells=[40,15,1]",
-                                R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
-                                "time.endTime=0.05", "time.writeInterval=0.025", d}),
-            {"U", "p_rgh", "alpha"}, "damBreak-" + std::to_string(&d - decompositions.data()));
-    }
+    expectSerialResultsOnEachDecomposition<TwoPhaseRun>(
+        "damBreak",
+        with(tightSolvers, {"mesh.blocks.0.cells=[40,15,1]",
+                            R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
+                            "time.endTime=0.05", "time.writeInterval=0.025"}),
+        {"U", "p_rgh", "alpha"});
 }
 
 // 3-D, with an open roof (the atmosphere's total-pressure and inletOutlet
@@ -232,14 +210,11 @@ TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
 // solve a problem slightly different from the serial one. Measured: alpha
 // within 2.5e-8 of the serial field on 4 ranks; compared at 1e-7.
 TEST(DistributedRun, ShearFlowGivesTheSerialResults) {
-    for (const auto& d : decompositions) {
-        SCOPED_TRACE(d);
-        expectSerialResults<AlphaRun>(
-            "shearFlow",
-            {"mesh.blocks.0.cells=[32,32,1]", R"(solvers.alpha={"tolerance":1e-12,"maxIterations":200})",
-             "time.endTime=0.1", "time.writeInterval=0.05", d},
-            {"alpha"}, "shearFlow-" + std::to_string(&d - decompositions.data()), 1e-7);
-    }
+    expectSerialResultsOnEachDecomposition<AlphaRun>(
+        "shearFlow",
+        {"mesh.blocks.0.cells=[32,32,1]", R"(solvers.alpha={"tolerance":1e-12,"maxIterations":200})",
+         "time.endTime=0.1", "time.writeInterval=0.05"},
+        {"alpha"}, 1e-7);
 }
 
 }  // namespace
