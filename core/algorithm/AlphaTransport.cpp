@@ -12,6 +12,7 @@
 #include "fvm/PrescribedFlux.hpp"
 #include "fvm/VofScheme.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "motion/MeshMotion.hpp"
 #include "parallel/CollectiveError.hpp"
 #include "parallel/GlobalCells.hpp"
 #include "parallel/MeshReduce.hpp"
@@ -60,6 +61,8 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
     const Dict physics = physicsSection.validated(physicsParameters(), "physics");
     velocity_ = registry::Registry<fields::VelocityField>::instance().create({}, physics.sub("velocity"));
 
+    if (c.dict().has("motion") && motion::makeMeshMotion(c.dict())->at(0.0).moving)
+        c.dict().sub("motion").fail("a moving mesh is solved by physics.model \"twoPhase\" only so far");
     const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
     const double theta = thetaOf(schemes.get<std::string>("time"));
     ParamSpec convectionSpec;

@@ -32,6 +32,8 @@ ParamSpec Case::sections() {
         .optional("solvers", ParamType::object, "", "linear solvers and iterations")
         .required("time", ParamType::object, "", "endTime, deltaT, adjustTimeStep, maxCourant, writeInterval")
         .optional("output", ParamType::object, "", "fields, function objects, progress")
+        .optional("motion", ParamType::any, "",
+                  "how the body-attached mesh moves: \"fixed\" (default) or {\"type\": \"prescribed\", ...} (twoPhase)")
         .optional("decomposition", ParamType::any, "",
                   "how a distributed run splits the mesh: \"metis\" (default) or {\"type\": \"simple\", \"n\": [2, 1, 1]}");
     return s;

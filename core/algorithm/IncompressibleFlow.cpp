@@ -8,6 +8,7 @@
 #include "fvm/FluxSums.hpp"
 #include "fvm/NonOrthogonalCorrection.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "motion/MeshMotion.hpp"
 #include "parallel/CollectiveError.hpp"
 #include "parallel/GlobalCells.hpp"
 #include "parallel/MeshReduce.hpp"
@@ -73,6 +74,8 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
     if (!(rho_ > 0)) phase.fail("expected a positive density", "rho");
     if (!(nu_ >= 0)) phase.fail("expected a non-negative viscosity", "nu");
 
+    if (c.dict().has("motion") && motion::makeMeshMotion(c.dict())->at(0.0).moving)
+        c.dict().sub("motion").fail("a moving mesh is solved by physics.model \"twoPhase\" only so far");
     const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
     theta_ = schemes.get<std::string>("time") == "Euler" ? 1.0 : 0.5;
     ParamSpec convectionSpec;

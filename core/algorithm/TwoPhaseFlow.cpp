@@ -10,6 +10,8 @@
 #include "fvm/NonOrthogonalCorrection.hpp"
 #include "mesh/NormalDistance.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "mesh/RigidGridFlux.hpp"
+#include "motion/MeshPlacement.hpp"
 #include "parallel/CollectiveError.hpp"
 #include "parallel/GlobalCells.hpp"
 #include "parallel/MeshReduce.hpp"
@@ -82,7 +84,7 @@ ParamSpec TwoPhaseFlow::solverParameters() {
 }
 
 TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physicsSection)
-    : mesh_(context.mesh), time_(context.time),
+    : mesh_(context.mesh), time_(context.time), store_(context.store),
       mixture_(physicsSection.validated(physicsParameters(), "physics")), U_("U", context.mesh, Vec3::Zero()),
       pRgh_("p_rgh", context.mesh, 0.0), p_("p", context.mesh, 0.0), alpha_("alpha", context.mesh, 0.0),
       rho_("rho", context.mesh, 0.0), mu_("mu", context.mesh, 0.0) {
@@ -92,6 +94,11 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     gravity_.referenceLevel = physics.get<double>("referenceLevel");
     if (!gravity_.g.allFinite() || gravity_.g.norm() == 0)
         physics.fail("expected a non-zero gravity vector of 3 numbers", "gravity");
+    inertialGravity_ = gravity_;
+    motion_ = motion::makeMeshMotion(c.dict());
+    placement_ = motion_->at(time_.time());
+    moving_ = placement_.moving;
+    context.store.setPlacement(&placement_);
     context.store.setGravity(gravity_);
 
     const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
@@ -137,10 +144,12 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
         v->assign(nF, 0.0);
     for (auto* v : {&ghCell_, &work_}) v->assign(nC, 0.0);
     for (auto* v : {&acceleration_, &transpose_, &Upass_, &gradRho_}) v->assign(nC, Vec3::Zero());
-    for (Index f = 0; f < nF; ++f) ghFace_[f] = gravity_.gh(mesh_.geometry().Cf[f]);
-    for (Index i = 0; i < nC; ++i) ghCell_[i] = gravity_.gh(mesh_.geometry().C[i]);
+    if (moving_)
+        for (auto* v : {&gridFlux_, &relativeFlux_}) v->assign(nF, 0.0);
+    placeMesh(time_.time());
 
-    context.store.addFaceScalar("phi", &flux_);
+    // Conditions (inletOutlet) and functions see the flux through the moving faces.
+    context.store.addFaceScalar("phi", moving_ ? &relativeFlux_ : &flux_);
     context.store.addFaceScalar("rhoPhi", &massFlux_);
     context.store.addFaceScalar("ghSnGradRho", &bodyForce_);
     for (auto* f : {&pRgh_, &p_, &alpha_, &rho_, &mu_}) context.store.addScalar(f->name(), f);
@@ -195,6 +204,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
         flux_[f] = (g.w[f] * U_[o] + (1.0 - g.w[f]) * U_[n]).dot(g.Sf[f]);
     }
     for (Index f = mesh_.nInternalFaces(); f < nF; ++f) flux_[f] = U_.boundaryFaceValue(f).dot(g.Sf[f]);
+    updateRelativeFlux();
     updateProperties();
     pRgh_.updateBoundary(time_.time());
     momentum_->syncComponents();
@@ -278,12 +288,36 @@ void TwoPhaseFlow::updateMassFlux(double deltaT) {
     // transport will take it: the water a face carries never exceeds what
     // its donor cell holds (the scheme's bound), so a light cell is never
     // asked to give more mass than it has.
-    alphaEquation_->faceFraction(flux_, deltaT, alphaFace_);
+    const auto& flux = convectingFlux();
+    alphaEquation_->faceFraction(flux, deltaT, alphaFace_);
     const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
-    parallel::forEach(mesh_.nFaces(), [&](Index f) { massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux_[f]; });
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux[f]; });
+}
+
+void TwoPhaseFlow::placeMesh(double t) {
+    const auto& g = mesh_.geometry();
+    if (moving_) {
+        placement_ = motion_->at(t);
+        // gh(x_m) = g . x + |g| h_ref with x = p + R (x_m - c): gravity turned
+        // into mesh components, the level shifted by where the mesh has gone.
+        gravity_.g = placement_.toMeshVector(inertialGravity_.g);
+        const Vec3 origin = placement_.toInertialPoint(Vec3::Zero());  // p - R c, where the mesh's origin is
+        gravity_.referenceLevel =
+            inertialGravity_.referenceLevel + inertialGravity_.g.dot(origin) / inertialGravity_.g.norm();
+        store_.setGravity(gravity_);
+        mesh::rigidGridFlux(g, placement_.rigidVelocity(), gridFlux_);
+    }
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { ghFace_[f] = gravity_.gh(g.Cf[f]); });
+    parallel::forEach(mesh_.nCells(), [&](Index c) { ghCell_[c] = gravity_.gh(g.C[c]); });
+}
+
+void TwoPhaseFlow::updateRelativeFlux() {
+    if (moving_) parallel::forEach(mesh_.nFaces(), [&](Index f) { relativeFlux_[f] = flux_[f] - gridFlux_[f]; });
 }
 
 void TwoPhaseFlow::stateRestored(double t) {
+    placeMesh(t);
+    updateRelativeFlux();
     alpha_.updateBoundary(t);
     alpha_.correctBoundary();
     updateProperties();
@@ -295,10 +329,10 @@ void TwoPhaseFlow::stateRestored(double t) {
     updateStaticPressure();
 }
 
-double TwoPhaseFlow::courant(double deltaT) { return fvm::maxCourant(mesh_, flux_, deltaT, work_); }
+double TwoPhaseFlow::courant(double deltaT) { return fvm::maxCourant(mesh_, convectingFlux(), deltaT, work_); }
 
 double TwoPhaseFlow::interfaceCourant(double deltaT) {
-    fvm::cellCourant(mesh_, flux_, deltaT, work_);
+    fvm::cellCourant(mesh_, convectingFlux(), deltaT, work_);
     double co = 0;
     for (Index c = 0; c < mesh_.nOwnedCells(); ++c)
         if (inInterface(alpha_[c])) co = std::max(co, work_[c]);
@@ -311,7 +345,13 @@ void TwoPhaseFlow::beginStep(double t, double deltaT) {
     // constructor and stateRestored update them).
     updateMassFlux(deltaT);
     momentum_->beginStep(massFlux_, muFace_, deltaT);
-    alphaEquation_->beginStep(flux_, deltaT);
+    alphaEquation_->beginStep(convectingFlux(), deltaT);
+    // The mesh at t + dt: its grid flux, gravity and gh, and so the face gravity.
+    if (moving_) {
+        placeMesh(t + deltaT);
+        updateRelativeFlux();
+        updateProperties();
+    }
     alpha_.updateBoundary(t + deltaT);
     U_.updateBoundary(t + deltaT);
     pRgh_.updateBoundary(t + deltaT);
@@ -330,10 +370,18 @@ double TwoPhaseFlow::flowPass(int) {
     updateMassFlux(dt);
     pressure_->faceAcceleration(inverseRhoFace_, bodyForce_, *reconstruction_, acceleration_);
     momentum_->transposeViscousTerm(muFace_, transpose_);
+    if (moving_) {
+        // Mesh components of an inertial velocity turn with the mesh: d(R^T u)/dt = R^T du/dt - omega x u.
+        const Vec3& omega = placement_.state.angularVelocity;
+        parallel::forEach(mesh_.nCells(), [&](Index c) {
+            transpose_[c] -= rho_[c] * mesh_.geometry().V[c] * omega.cross(U_[c]);
+        });
+    }
     momentum_->predict(massFlux_, muFace_, acceleration_, dt);
     const auto t1 = Clock::now();
     pressure_->correctBalanced(U_, acceleration_, pressureCoefficient_, inverseRhoFace_, bodyForce_,
                                *reconstruction_, dt, flux_);
+    updateRelativeFlux();
     momentum_->zeroUnsolved(U_);
     U_.correctBoundary();
     momentum_->syncComponents();
@@ -345,7 +393,7 @@ double TwoPhaseFlow::flowPass(int) {
 
 void TwoPhaseFlow::transport(double, double deltaT) {
     const auto t0 = Clock::now();
-    alphaEquation_->solve(flux_, deltaT);
+    alphaEquation_->solve(convectingFlux(), deltaT);
     updateProperties();
     updateStaticPressure();
     alphaSeconds_ += seconds(t0, Clock::now());

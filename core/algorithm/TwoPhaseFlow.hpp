@@ -32,6 +32,7 @@
 #include "algorithm/SolverMode.hpp"
 #include "fields/FieldStore.hpp"
 #include "fvm/FaceReconstruction.hpp"
+#include "motion/MeshMotion.hpp"
 
 #include <memory>
 #include <vector>
@@ -78,13 +79,26 @@ private:
     void updateProperties();
     /// p = p_rgh + rho gh in cells and on boundary faces.
     void updateStaticPressure();
-    /// The mass flux m_f = rho_f^alpha F_f of the current flux.
+    /// The mass flux m_f = rho_f^alpha F_f of the current flux (relative to the grid).
     void updateMassFlux(double deltaT);
+    /// The mesh placed at time t (motion/MeshMotion.hpp): gravity in mesh
+    /// components (the store's too), gh in cells and on faces, the grid flux.
+    void placeMesh(double t);
+    /// relativeFlux_ = flux_ - gridFlux_ (a moving mesh only).
+    void updateRelativeFlux();
+    /// The flux that convects U and alpha: relative to the grid.
+    const std::vector<double>& convectingFlux() const { return moving_ ? relativeFlux_ : flux_; }
 
     const mesh::PolyMesh& mesh_;
     const time::TimeControl& time_;
+    fields::FieldStore& store_;
     Mixture mixture_;
-    fields::Gravity gravity_;
+    fields::Gravity gravity_;         ///< in mesh components (the inertial one turned)
+    fields::Gravity inertialGravity_;  ///< as the case gives it
+    std::unique_ptr<motion::MeshMotion> motion_;
+    motion::MeshPlacement placement_;
+    bool moving_ = false;
+    std::vector<double> gridFlux_, relativeFlux_;
     double theta_;
     Index pRefCell_;
     double pRefValue_;

@@ -1,5 +1,7 @@
 #include "fields/FieldStore.hpp"
 
+#include "motion/MeshPlacement.hpp"
+
 #include "InputError.hpp"
 #include "dictionary/Suggest.hpp"
 
@@ -58,6 +60,11 @@ std::vector<std::string> FieldStore::equationNames() const {
     std::vector<std::string> names;
     for (const auto& [k, v] : solves_) names.push_back(k);
     return names;
+}
+
+const motion::MeshPlacement& FieldStore::placement() const {
+    static const motion::MeshPlacement atRest;
+    return placement_ ? *placement_ : atRest;
 }
 
 }  // namespace numels::fields

@@ -13,6 +13,10 @@ namespace numels::linear {
 struct SolveStats;
 }
 
+namespace numels::motion {
+struct MeshPlacement;
+}
+
 namespace numels::fields {
 
 template <class T> class CellField;
@@ -57,6 +61,12 @@ public:
     /// Names of the cell fields, scalar and vector, sorted.
     std::vector<std::string> cellFieldNames() const;
 
+    /// The placement of a mesh that moves (motion/MeshPlacement.hpp), kept
+    /// current by the mode: walls move with the grid, inertial vectors turn
+    /// into mesh components. Without one the mesh is at rest.
+    void setPlacement(const motion::MeshPlacement* placement) { placement_ = placement; }
+    const motion::MeshPlacement& placement() const;
+
 private:
     std::map<std::string, const CellField<double>*> scalars_;
     std::map<std::string, const CellField<Vec3>*> vectors_;
@@ -64,6 +74,7 @@ private:
     std::map<std::string, const linear::SolveStats*> solves_;
     Gravity gravity_;
     bool hasGravity_ = false;
+    const motion::MeshPlacement* placement_ = nullptr;
 };
 
 }  // namespace numels::fields

@@ -1,6 +1,8 @@
 #include "FixedValue.hpp"
 
+#include "fields/FieldStore.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "motion/MeshPlacement.hpp"
 #include "registry/Registrar.hpp"
 
 namespace numels::boundary {
@@ -21,14 +23,18 @@ template <class T> ParamSpec FixedValue<T>::parameters() {
     return spec;
 }
 
+template <class T> void FixedValue<T>::update(double) { evaluate({}); }
+
 template <class T> void FixedValue<T>::evaluate(std::span<const T>) {
-    std::fill(this->values_.begin(), this->values_.end(), value_);
+    T value = value_;
+    if constexpr (std::is_same_v<T, Vec3>) value = this->fields_.placement().toMeshVector(value_);
+    std::fill(this->values_.begin(), this->values_.end(), value);
 }
 
 template <class T> void FixedValue<T>::valueCoeffs(std::span<T> internal, std::span<T> boundary) const {
     for (Index i = 0; i < this->size(); ++i) {
         internal[i] = zeroValue<T>();
-        boundary[i] = value_;
+        boundary[i] = this->values_[i];
     }
 }
 
@@ -39,7 +45,7 @@ template <class T> void FixedValue<T>::gradientCoeffs(std::span<T> internal, std
             internal[i] = -delta;
         else
             internal[i] = Vec3::Constant(-delta);
-        boundary[i] = delta * value_;
+        boundary[i] = delta * this->values_[i];
     }
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-// noSlip (velocity): the fluid sticks to a wall at rest, U = 0 on the face.
+// noSlip (velocity): the fluid sticks to the wall, U = the wall's velocity on
+// the face: zero on a mesh at rest, the grid's velocity at the face on a
+// body-attached mesh that moves (the wall moves with it).
 //   "walls": {"U": "noSlip"}
 #include "FixedValue.hpp"
 
@@ -9,6 +11,7 @@ class NoSlip : public FixedValue<Vec3> {
 public:
     NoSlip(const fields::PatchContext& context, const Dict&) : FixedValue<Vec3>(context, Vec3::Zero()) {}
     static ParamSpec parameters() { return {}; }
+    void evaluate(std::span<const Vec3> cellValues) override;
 };
 
 }  // namespace numels::boundary

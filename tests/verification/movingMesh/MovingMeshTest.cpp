@@ -1,0 +1,87 @@
+// The body-attached mesh (motion/MeshMotion.hpp) on the still-water tank of
+// cases/stillWater (1 m x 1 m, half full, 20 x 20 cells), every solve at
+// 1e-12:
+//   * towed at a constant 1 m/s with its water moving along (U = (1, 0, 0)
+//     inertial): nothing moves relative to the tank, U stays (1, 0, 0) and
+//     alpha as it was, to 1e-9 (Galilean invariance, exact here since the
+//     relative flux is zero);
+//   * full of water and heaving, swaying and rolling (sines of 2 cm and 4°):
+//     the space conservation law of the rigid grid flux keeps alpha at 1 in
+//     every cell to 1e-9 and the water volume to 1e-12, as the mesh turns;
+//   * the same motion applied to the half-full tank changes nothing when its
+//     amplitudes are zero: a `prescribed` motion at rest is the fixed mesh,
+//     to the bit.
+#include "CaseRunner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace numels::verification {
+namespace {
+
+const std::vector<std::string> tight{R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
+                                     R"(solvers.U={"type":"bicgstab","tolerance":1e-12})",
+                                     R"(solvers.alpha={"tolerance":1e-12,"maxIterations":100})",
+                                     "output.functions=[]", "time.writeInterval=10"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+TEST(MovingMesh, TowedTankCarriesItsStillWaterAlong) {
+    TwoPhaseRun run("stillWater",
+                    with(tight, {R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"surge":{"type":"constantVelocity","velocity":1}})",
+                                 R"(initial.U={"value":[1,0,0]})", "time.endTime=0.2"}));
+    const std::vector<double> alpha0(run.solver->alpha().values().begin(), run.solver->alpha().values().end());
+    run.run();
+    EXPECT_GT(run.loop->steps(), 20);
+    double dU = 0, dAlpha = 0;
+    for (Index c = 0; c < run.mesh->nCells(); ++c) {
+        dU = std::max(dU, (run.solver->U()[c] - Vec3(1, 0, 0)).norm());
+        dAlpha = std::max(dAlpha, std::abs(run.solver->alpha()[c] - alpha0[c]));
+    }
+    EXPECT_LT(dU, 1e-9);
+    EXPECT_LT(dAlpha, 1e-9);
+}
+
+TEST(MovingMesh, FullTankHeavingSwayingAndRollingKeepsAlphaAtOne) {
+    TwoPhaseRun run(
+        "stillWater",
+        with(tight, {R"(initial.alpha={"value":1})",
+                     R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"heave":{"type":"sine","amplitude":0.02,"period":0.5,"phase":90},"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"roll":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
+                     "time.endTime=0.3"}));
+    run.run();
+    EXPECT_GT(run.loop->steps(), 20);
+    double dAlpha = 0, maxU = 0;
+    for (Index c = 0; c < run.mesh->nCells(); ++c) {
+        dAlpha = std::max(dAlpha, std::abs(run.solver->alpha()[c] - 1.0));
+        maxU = std::max(maxU, run.solver->U()[c].norm());
+    }
+    EXPECT_LT(dAlpha, 1e-9);
+    EXPECT_LT(std::abs(run.solver->waterVolume() / run.solver->initialWaterVolume() - 1.0), 1e-12);
+    EXPECT_GT(maxU, 1e-3) << "the walls move the water";
+}
+
+TEST(MovingMesh, PrescribedMotionAtRestIsTheFixedMesh) {
+    const std::vector<std::string> set = with(tight, {"time.endTime=0.05"});
+    TwoPhaseRun fixed("stillWater", set);
+    TwoPhaseRun atRest("stillWater",
+                       with(set, {R"(motion={"type":"prescribed","heave":{"type":"sine","amplitude":0,"period":1}})"}));
+    fixed.run();
+    atRest.run();
+    const auto& a = fixed.solver->alpha().values();
+    const auto& b = atRest.solver->alpha().values();
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+    double dU = 0;
+    for (Index c = 0; c < fixed.mesh->nCells(); ++c) dU = std::max(dU, (fixed.solver->U()[c] - atRest.solver->U()[c]).norm());
+    EXPECT_EQ(dU, 0.0);
+}
+
+}  // namespace
+}  // namespace numels::verification
