@@ -1,13 +1,21 @@
 #include "Symmetry.hpp"
 
+#include "fields/FieldStore.hpp"
+#include "motion/MeshPlacement.hpp"
+
 #include "mesh/PolyMesh.hpp"
 #include "registry/Registrar.hpp"
 
 namespace numels::boundary {
 
 template <class T>
-Symmetry<T>::Symmetry(const fields::PatchContext& context, const Dict&)
-    : fields::PatchField<T>(context), cellValues_(this->size(), zeroValue<T>()) {}
+Symmetry<T>::Symmetry(const fields::PatchContext& context, const Dict& dict)
+    : fields::PatchField<T>(context), cellValues_(this->size(), zeroValue<T>()) {
+    // A moving plane carries the fluid's normal velocity along (u.n = u_grid.n); not built yet.
+    if (std::is_same_v<T, Vec3> && context.fields.placement().moving)
+        dict.fail("a slip or symmetry velocity on a moving mesh is not supported yet (its normal velocity would "
+                  "have to follow the grid's); use noSlip on the walls of a moving mesh");
+}
 
 template <class T> Vec3 Symmetry<T>::normal(Index i) const {
     const Index f = this->patch().start + i;
