@@ -1,7 +1,8 @@
 // A case run on N MPI ranks gives what it gives on one process: the lid-driven
-// cavity and the periodic Taylor-Green vortex (incompressible), the dam break
-// (two-phase, CICSAM) and the shear flow (alpha transport, CICSAM), each
-// decomposed by metis and by simple slabs. Run under mpirun on 1, 2 and 4 ranks (CMakeLists.txt): rank 0 runs
+// cavity and the periodic Taylor-Green vortex (incompressible), the 2-D and
+// 3-D dam breaks and a swaying, rolling tank on a moving mesh (two-phase,
+// CICSAM) and the shear flow (alpha transport, CICSAM), decomposed by metis
+// and by simple slabs. Run under mpirun on 1, 2 and 4 ranks (CMakeLists.txt): rank 0 runs
 // the case on its whole mesh alone, then every rank runs it distributed, and
 // rank 0 compares.
 //
@@ -202,6 +203,18 @@ TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
         with(tightSolvers, {"mesh.refinement=0.5", R"(solvers.p_rgh={"type":"pcg","preconditioner":"AMG","tolerance":1e-12})",
                             "time.endTime=0.03", "time.writeInterval=0.015"}),
         {"U", "p_rgh", "alpha"}, "damBreak3D");
+}
+
+// A moving mesh: the half-full still-water tank swaying and rolling
+// (prescribed), so that its water sloshes; every rank places its part alike.
+TEST(DistributedRun, SwayingAndRollingTankGivesTheSerialResults) {
+    expectSerialResultsOnEachDecomposition<TwoPhaseRun>(
+        "stillWater",
+        with(tightSolvers,
+             {R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"roll":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
+              R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.1",
+              "time.writeInterval=0.05"}),
+        {"U", "p_rgh", "alpha"});
 }
 
 // CICSAM's weights switch with the iterate (NVD), and the shear flow's 50
