@@ -62,6 +62,14 @@ void MomentumPredictor::syncComponents() {
     }
 }
 
+void MomentumPredictor::turnOldLevel(const Mat3& Q) {
+    for (Index c = 0; c < mesh_.nCells(); ++c)
+        for (auto* level : {&old_, &explicitOld_}) {
+            const Vec3 v = Q * Vec3((*level)[0][c], (*level)[1][c], (*level)[2][c]);
+            for (int k = 0; k < 3; ++k) (*level)[k][c] = v[k];
+        }
+}
+
 void MomentumPredictor::faceWeights(const fields::CellField<double>& component, std::span<const double> flux,
                                     double deltaT) {
     gradient_.gradientOf(component, gradComponent_);

@@ -51,6 +51,11 @@ public:
                  double deltaT);
     /// Copies U into the component fields (after U changed elsewhere).
     void syncComponents();
+    /// The old-time level and explicit half of beginStep() turned by Q, the
+    /// rotation from the mesh's axes at t^n to those at t^(n+1): on a mesh
+    /// that turns, velocities are in its axes, so the old level is written in
+    /// the new ones (exact for any rotation, where a -omega x U source is not).
+    void turnOldLevel(const Mat3& Q);
 
     /// Solve per volume with this cell density [kg/m3] (the span is read at
     /// every step and must outlive the predictor); flux and nuFace are then

@@ -163,6 +163,8 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     const Dict initial = c.section("initial").validated(initialSpec, "initial");
     fields::setInitialValues(alpha_, initial.sub("alpha"));
     fields::setInitialValues(U_, initial.sub("U"));
+    // Initial velocities are inertial; regions and positions are in mesh coordinates.
+    if (moving_) parallel::forEach(nC, [&](Index c) { U_[c] = placement_.toMeshVector(U_[c]); });
     fields::setInitialValues(pRgh_, initial.sub("p_rgh"));
     std::string outOfRange;
     for (Index i = 0; i < mesh_.nOwnedCells() && outOfRange.empty(); ++i)
@@ -346,9 +348,14 @@ void TwoPhaseFlow::beginStep(double t, double deltaT) {
     updateMassFlux(deltaT);
     momentum_->beginStep(massFlux_, muFace_, deltaT);
     alphaEquation_->beginStep(convectingFlux(), deltaT);
-    // The mesh at t + dt: its grid flux, gravity and gh, and so the face gravity.
+    // The mesh at t + dt: its grid flux, gravity and gh, and so the face
+    // gravity; the velocities of t^n turned into its new axes.
     if (moving_) {
+        const Mat3 before = placement_.state.rotation();
         placeMesh(t + deltaT);
+        const Mat3 Q = placement_.state.rotation().transpose() * before;
+        momentum_->turnOldLevel(Q);
+        parallel::forEach(mesh_.nCells(), [&](Index c) { U_[c] = Q * U_[c]; });
         updateRelativeFlux();
         updateProperties();
     }
@@ -370,13 +377,6 @@ double TwoPhaseFlow::flowPass(int) {
     updateMassFlux(dt);
     pressure_->faceAcceleration(inverseRhoFace_, bodyForce_, *reconstruction_, acceleration_);
     momentum_->transposeViscousTerm(muFace_, transpose_);
-    if (moving_) {
-        // Mesh components of an inertial velocity turn with the mesh: d(R^T u)/dt = R^T du/dt - omega x u.
-        const Vec3& omega = placement_.state.angularVelocity;
-        parallel::forEach(mesh_.nCells(), [&](Index c) {
-            transpose_[c] -= rho_[c] * mesh_.geometry().V[c] * omega.cross(U_[c]);
-        });
-    }
     momentum_->predict(massFlux_, muFace_, acceleration_, dt);
     const auto t1 = Clock::now();
     pressure_->correctBalanced(U_, acceleration_, pressureCoefficient_, inverseRhoFace_, bodyForce_,

@@ -68,6 +68,8 @@ public:
     double waterVolume() const { return waterVolume_; }
     double initialWaterVolume() const { return waterVolume0_; }
     double minAlpha() const { return minAlpha_; }
+    /// Where the mesh is (at rest without a motion).
+    const motion::MeshPlacement& placement() const { return placement_; }
     double maxAlpha() const { return maxAlpha_; }
 
     static ParamSpec physicsParameters();

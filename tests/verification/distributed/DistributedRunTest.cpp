@@ -1,6 +1,6 @@
 // A case run on N MPI ranks gives what it gives on one process: the lid-driven
 // cavity and the periodic Taylor-Green vortex (incompressible), the 2-D and
-// 3-D dam breaks and a swaying, rolling tank on a moving mesh (two-phase,
+// 3-D dam breaks and a swaying, turning tank on a moving mesh (two-phase,
 // CICSAM) and the shear flow (alpha transport, CICSAM), decomposed by metis
 // and by simple slabs. Run under mpirun on 1, 2 and 4 ranks (CMakeLists.txt): rank 0 runs
 // the case on its whole mesh alone, then every rank runs it distributed, and
@@ -205,13 +205,13 @@ TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
         {"U", "p_rgh", "alpha"}, "damBreak3D");
 }
 
-// A moving mesh: the half-full still-water tank swaying and rolling
+// A moving mesh: the half-full still-water tank swaying and turning in its plane
 // (prescribed), so that its water sloshes; every rank places its part alike.
-TEST(DistributedRun, SwayingAndRollingTankGivesTheSerialResults) {
+TEST(DistributedRun, SwayingAndTurningTankGivesTheSerialResults) {
     expectSerialResultsOnEachDecomposition<TwoPhaseRun>(
         "stillWater",
         with(tightSolvers,
-             {R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"roll":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
+             {R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"yaw":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
               R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.1",
               "time.writeInterval=0.05"}),
         {"U", "p_rgh", "alpha"});

@@ -5,9 +5,12 @@
 //     inertial): nothing moves relative to the tank, U stays (1, 0, 0) and
 //     alpha as it was, to 1e-9 (Galilean invariance, exact here since the
 //     relative flux is zero);
-//   * full of water and heaving, swaying and rolling (sines of 2 cm and 4°):
+//   * full of water and heaving, swaying and turning in its plane (yaw; sines
+//     of 2 cm and 4°):
 //     the space conservation law of the rigid grid flux keeps alpha at 1 in
 //     every cell to 1e-9 and the water volume to 1e-12, as the mesh turns;
+//   * a uniform stream through the tank stays uniform (inertially) while the
+//     mesh turns: the old level turned into the new axes is exact;
 //   * the same motion applied to the half-full tank changes nothing when its
 //     amplitudes are zero: a `prescribed` motion at rest is the fixed mesh,
 //     to the bit.
@@ -50,11 +53,11 @@ TEST(MovingMesh, TowedTankCarriesItsStillWaterAlong) {
     EXPECT_LT(dAlpha, 1e-9);
 }
 
-TEST(MovingMesh, FullTankHeavingSwayingAndRollingKeepsAlphaAtOne) {
+TEST(MovingMesh, FullTankHeavingSwayingAndTurningKeepsAlphaAtOne) {
     TwoPhaseRun run(
         "stillWater",
         with(tight, {R"(initial.alpha={"value":1})",
-                     R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"heave":{"type":"sine","amplitude":0.02,"period":0.5,"phase":90},"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"roll":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
+                     R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"heave":{"type":"sine","amplitude":0.02,"period":0.5,"phase":90},"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"yaw":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
                      "time.endTime=0.3"}));
     run.run();
     EXPECT_GT(run.loop->steps(), 20);
@@ -66,6 +69,26 @@ TEST(MovingMesh, FullTankHeavingSwayingAndRollingKeepsAlphaAtOne) {
     EXPECT_LT(dAlpha, 1e-9);
     EXPECT_LT(std::abs(run.solver->waterVolume() / run.solver->initialWaterVolume() - 1.0), 1e-12);
     EXPECT_GT(maxU, 1e-3) << "the walls move the water";
+}
+
+// A uniform stream (1, 0.5) m/s of water through the tank, every wall an
+// inflow or outflow of that velocity (inertial), while the mesh sways, heaves
+// and turns in its plane: the inertial velocity stays the stream's in every
+// cell to 1e-10, the turning of the mesh's axes being exact.
+TEST(MovingMesh, UniformStreamStaysUniformOnATurningMesh) {
+    TwoPhaseRun run(
+        "stillWater",
+        with(tight, {R"(initial.alpha={"value":1})", R"(initial.U={"value":[1,0.5,0]})",
+                     R"(boundary.walls={"U":{"type":"fixedValue","value":[1,0.5,0]},"p_rgh":"fixedFluxPressure","alpha":{"type":"fixedValue","value":1}})",
+                     R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"heave":{"type":"sine","amplitude":0.02,"period":0.5,"phase":90},"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"yaw":{"type":"sine","amplitude":10,"period":0.6,"phase":90}})",
+                     "time.endTime=0.3"}));
+    run.run();
+    EXPECT_GT(run.loop->steps(), 20);
+    const Mat3 R = run.solver->placement().state.rotation();
+    EXPECT_GT(std::abs(R(0, 1)), 1e-3) << "the mesh has turned";
+    double dU = 0;
+    for (Index c = 0; c < run.mesh->nCells(); ++c) dU = std::max(dU, (R * run.solver->U()[c] - Vec3(1, 0.5, 0)).norm());
+    EXPECT_LT(dU, 1e-10);
 }
 
 TEST(MovingMesh, PrescribedMotionAtRestIsTheFixedMesh) {
