@@ -28,7 +28,11 @@ constexpr const char* runHelp =
     "exit status:\n"
     "  0  the run finished\n"
     "  2  bad input (case.json, --set, the mesh, a plugin): one message on stderr\n"
-    "  3  the run stopped (non-finite values, a linear solver that failed): the message says when\n";
+    "  3  the run stopped (non-finite values, a linear solver that failed): the message says when\n"
+    "  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM after the step under way: fields, a\n"
+    "     checkpoint and whole history rows written; --restart continues it\n"
+    "Every key that needs no mesh is checked before the mesh is built; a fresh run (no --restart)\n"
+    "removes the earlier run's CASE/output and CASE/checkpoint first and says so in the log.\n";
 
 constexpr const char* checkHelp =
     "usage: numels check CASE [--set KEY=VALUE]... [--ranks N]\n"
@@ -49,7 +53,11 @@ constexpr const char* listHelp =
     "List the plugins that are loaded (the built-in folder, then NUMELS_PLUGIN_PATH):\n"
     "  numels list                every family and its names\n"
     "  numels list FAMILY         the names of one family, a summary each and its library\n"
-    "  numels list FAMILY NAME    one plugin's parameters: key, type, default, unit, meaning\n"
+    "  numels list FAMILY NAME    one plugin's parameters: key, type, default, unit, meaning,\n"
+    "                             and how case.json writes it\n"
+    "  numels list SECTION        a section's keys: case, time, output, and for each solver\n"
+    "                             mode physics, schemes, solvers\n"
+    "FAMILY may be the case key that names its plugins: functions, solvers, mesh, physics, ...\n"
     "options:\n"
     "  --help            this text\n"
     "exit status:\n"

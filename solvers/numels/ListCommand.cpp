@@ -2,6 +2,7 @@
 
 #include "InputError.hpp"
 #include "dictionary/Suggest.hpp"
+#include "ModeSections.hpp"
 #include "algorithm/Case.hpp"
 #include "algorithm/RunOutput.hpp"
 #include "registry/Catalogue.hpp"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <map>
+#include <nlohmann/json.hpp>
 
 namespace numels::cli {
 
@@ -22,17 +24,81 @@ void printParams(const registry::EntryInfo& e, std::ostream& out) {
         out << "  (no parameters)\n";
         return;
     }
-    out << "  " << std::left << std::setw(22) << "key" << std::setw(18) << "type" << std::setw(22) << "default"
-        << std::setw(8) << "unit" << "description\n";
+    // Columns as wide as their longest entry (a key of 22 letters ran into its type).
+    std::size_t keyWidth = 3, typeWidth = 4, defaultWidth = 7;
+    const auto typeOf = [](const dictionary::Param& p) {
+        return p.choices.empty() ? dictionary::describe(p.type) : std::string("one of");
+    };
+    const auto defaultOf = [](const dictionary::Param& p) {
+        return p.required ? std::string("(required)") : p.defaultValue ? p.defaultValue->dump() : "(optional)";
+    };
     for (const auto& p : e.params->params()) {
-        std::string def = p.required ? "(required)" : p.defaultValue ? p.defaultValue->dump() : "(optional)";
-        std::string type = dictionary::describe(p.type);
-        if (!p.choices.empty()) type = "one of";
-        out << "  " << std::setw(22) << p.name << std::setw(18) << type << std::setw(22) << def << std::setw(8)
-            << (p.unit.empty() ? "-" : p.unit) << p.description;
+        keyWidth = std::max(keyWidth, p.name.size());
+        typeWidth = std::max(typeWidth, typeOf(p).size());
+        defaultWidth = std::min<std::size_t>(std::max(defaultWidth, defaultOf(p).size()), 30);
+    }
+    const auto column = [](std::size_t w) { return std::setw(static_cast<int>(w + 2)); };
+    out << "  " << std::left << column(keyWidth) << "key" << column(typeWidth) << "type" << column(defaultWidth)
+        << "default" << std::setw(8) << "unit" << "description\n";
+    for (const auto& p : e.params->params()) {
+        out << "  " << column(keyWidth) << p.name << column(typeWidth) << typeOf(p) << column(defaultWidth)
+            << defaultOf(p) << std::setw(8) << (p.unit.empty() ? "-" : p.unit) << p.description;
         if (!p.choices.empty()) out << " [" << dictionary::joinNames(p.choices) << "]";
         out << '\n';
     }
+}
+
+// Where case.json names a plugin of each family.
+const std::map<std::string, std::string>& familyKeys() {
+    static const std::map<std::string, std::string> keys{
+        {"vof", "schemes.convection.alpha"},   {"convection", "schemes.convection.U"},
+        {"gradient", "schemes.gradient"},       {"linearSolver", "solvers.p"},
+        {"function", "output.functions[0]"},    {"meshSource", "mesh"},
+        {"region", "initial.alpha.regions[0]"}, {"velocityField", "physics.velocity"},
+        {"boundary", "boundary.PATCH.FIELD"},   {"decomposition", "decomposition"},
+        {"pointDisplacement", "mesh.displacement"}, {"force", "bodies[0].forces[0]"},
+        {"model", "physics"}};
+    return keys;
+}
+
+// How case.json writes a plugin with its parameters: the name under "type"
+// ("model" for a solver mode) and every parameter that has a default, e.g.
+//   schemes.convection.alpha: {"type": "CICSAM", "kGamma": 1.0}
+void printExample(const std::string& family, const registry::EntryInfo& e, std::ostream& out) {
+    if (!e.params || e.params->params().empty()) return;
+    nlohmann::ordered_json example;
+    example[family == "model" ? "model" : "type"] = e.name;
+    bool required = false;
+    for (const auto& p : e.params->params()) {
+        if (p.name == "type" || p.name == "model") continue;
+        if (p.defaultValue && !p.required) example[p.name] = *p.defaultValue;
+        required = required || p.required;
+    }
+    const auto key = familyKeys().find(family);
+    out << "example" << (required ? " (with the required keys added)" : "") << ":\n  "
+        << (key == familyKeys().end() ? "" : key->second + ": ") << example.dump() << '\n';
+}
+
+// The sections whose keys depend on the model, one table per built-in mode.
+void printModeSection(const std::string& section, std::ostream& out) {
+    out << section << ": the " << section << " section; its keys depend on physics.model\n";
+    for (const auto& m : modeSections()) {
+        const dictionary::ParamSpec& spec =
+            section == "physics" ? m.physics : section == "schemes" ? m.schemes : m.solvers;
+        out << "model " << m.model << ":\n";
+        printParams({section, "", &spec, ""}, out);
+        if (section == "solvers" && m.alphaSolver) {
+            out << "model " << m.model << ", solvers.alpha:\n";
+            printParams({"alpha", "", &*m.alphaSolver, ""}, out);
+        }
+    }
+    if (section == "solvers")
+        out << "A linear solver is {\"type\": NAME, ...} with NAME from numels list linearSolver; "
+               "numels list linearSolver NAME shows its keys.\n";
+    if (section == "schemes")
+        out << "A scheme with parameters is an object: \"alpha\": {\"type\": \"CICSAM\", \"kGamma\": 0.5}; "
+               "numels list vof CICSAM shows them.\n";
+    if (section == "physics") out << "numels list model NAME shows a mode's physics keys alone.\n";
 }
 
 }  // namespace
@@ -51,7 +117,7 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
                 out << "  " << (variant.empty() ? "" : variant + ": ") << dictionary::joinNames(names) << '\n';
             }
         }
-        out << "sections (numels list SECTION): case, output, time\n";
+        out << "sections (numels list SECTION): case, output, physics, schemes, solvers, time\n";
         return 0;
     }
     // A family is also found under the case.json key that names its plugins
@@ -64,6 +130,10 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
         {"case", {"the top-level sections of case.json", algorithm::Case::sections()}},
         {"time", {"time control (the time section)", time::TimeControl::parameters()}},
         {"output", {"what a run writes (the output section)", algorithm::RunOutput::parameters({})}}};
+    if (args.size() == 1 && (args[0] == "physics" || args[0] == "schemes" || args[0] == "solvers")) {
+        printModeSection(args[0], out);
+        return 0;
+    }
     if (const auto section = sections.find(args[0]); section != sections.end() && args.size() == 1) {
         out << section->first << ": " << section->second.first << '\n';
         printParams({section->first, section->second.first, &section->second.second, ""}, out);
@@ -74,7 +144,7 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
     const auto it = families.find(family);
     if (it == families.end())
         throw InputError("unknown family \"" + args[0] + "\";" + dictionary::didYouMean(args[0], familyNames) +
-                         "\n  families: " + dictionary::joinNames(familyNames) + "\n  sections: case, output, time");
+                         "\n  families: " + dictionary::joinNames(familyNames) + "\n  sections: case, output, physics, schemes, solvers, time");
     if (args.size() == 1) {
         for (const auto& [variant, lister] : it->second.variants) {
             if (!variant.empty()) out << variant << ":\n";
@@ -93,6 +163,7 @@ int listCommand(const std::vector<std::string>& args, std::ostream& out) {
             out << family << " " << e.name << (variant.empty() ? "" : " (" + variant + ")") << ": " << e.summary
                 << "   [" << e.library << "]\n";
             printParams(e, out);
+            printExample(family, e, out);
         }
     std::sort(names.begin(), names.end());
     names.erase(std::unique(names.begin(), names.end()), names.end());

@@ -5,6 +5,7 @@
 #include "algorithm/StopRequest.hpp"
 #include "algorithm/TimeLoop.hpp"
 #include "Help.hpp"
+#include "ModeSections.hpp"
 #include "io/Log.hpp"
 #include "mesh/MeshQuality.hpp"
 #include "parallel/Communicator.hpp"
@@ -23,7 +24,7 @@ namespace numels::cli {
 namespace {
 
 std::unique_ptr<mesh::PolyMesh> checkedMesh(const algorithm::Case& c, bool print) {
-    algorithm::TimeLoop::checkBeforeMesh(c);
+    checkBeforeMesh(c);  // a typo must not wait for a large mesh
     auto mesh = c.buildMesh();
     const auto report = mesh::checkQuality(*mesh);
     if (print) mesh::printQuality(report, std::cout);

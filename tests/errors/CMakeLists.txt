@@ -112,8 +112,11 @@ add_test(NAME errors.harness.wrongStatusFails COMMAND ${expect} 3 "unknown comma
 add_test(NAME errors.harness.wrongMessageFails COMMAND ${expect} ${inputErrorStatus} "unknown option" ${numels} rnu ${base})
 add_test(NAME errors.harness.errorIsNoSuccess COMMAND ${expectSuccess} "." ${numels} rnu ${base})
 add_test(NAME errors.harness.wrongOutputIsNoSuccess COMMAND ${expectSuccess} "^Case not OK" ${numels} check ${base})
+# A message of several lines must match every line: the first alone is not enough.
+add_test(NAME errors.harness.oneOfSeveralLinesFails COMMAND ${expect} ${inputErrorStatus}
+         "unknown command \"rnu\"\n  no such second line" ${numels} rnu ${base})
 set_tests_properties(errors.harness.exitZeroFails errors.harness.wrongStatusFails errors.harness.wrongMessageFails
-                     errors.harness.errorIsNoSuccess errors.harness.wrongOutputIsNoSuccess
+                     errors.harness.errorIsNoSuccess errors.harness.wrongOutputIsNoSuccess errors.harness.oneOfSeveralLinesFails
                      PROPERTIES WILL_FAIL TRUE LABELS "errors;quick")
 
 # The command line's own answers: --version and COMMAND --help exit 0 before any case is read.
@@ -202,3 +205,47 @@ numels_error_test(threadsOnlyForRun "unknown option --threads for check" check $
 add_test(NAME errors.runHelpSaysThreads COMMAND ${expectSuccess} "--threads N +run the cell and face loops on N threads"
          ${numels} run --help)
 set_tests_properties(errors.runHelpSaysThreads PROPERTIES LABELS "errors;quick")
+
+# Every key that needs no mesh is checked before the mesh is built (here the
+# mesh cannot be built at all, so a test that reached it would report the mesh):
+# the model's physics, schemes and solvers sections, each linear solver and
+# each function object, by the specs the solver modes and plugins validate with.
+set(noMesh "--set=mesh={\"type\":\"openfoam\",\"path\":\"nowhere\"}")
+set(cavity ${PROJECT_SOURCE_DIR}/cases/cavity)
+numels_error_test(physicsKeyCheckedBeforeTheMesh "physics: unknown key \"velocty\" for physics; did you mean \"velocity\""
+                  check ${base} "--set=physics.velocty={\"type\":\"uniform\",\"value\":[1,0,0]}" ${noMesh})
+numels_error_test(schemesKeyCheckedBeforeTheMesh "schemes: unknown key \"tme\" for schemes; did you mean \"time\""
+                  check ${base} --set schemes.tme=Euler ${noMesh})
+numels_error_test(solversKeyCheckedBeforeTheMesh "solvers: unknown key \"nOuterCorector\" .*did you mean \"nOuterCorrectors\""
+                  check ${cavity} --set solvers.nOuterCorector=3 ${noMesh})
+numels_error_test(linearSolverCheckedBeforeTheMesh "unknown linearSolver \"chlomod\"; did you mean \"cholmod\""
+                  check ${cavity} --set solvers.p.type=chlomod ${noMesh})
+numels_error_test(linearSolverKeyCheckedBeforeTheMesh "unknown key \"tolerence\" for pcg; did you mean \"tolerance\""
+                  check ${cavity} "--set=solvers.p={\"type\":\"pcg\",\"tolerence\":1e-8}" ${noMesh})
+numels_error_test(alphaSolverKeyCheckedBeforeTheMesh "solvers.alpha: unknown key \"tolerence\""
+                  check ${base} "--set=solvers={\"alpha\":{\"tolerence\":1e-8}}" ${noMesh})
+numels_error_test(functionCheckedBeforeTheMesh "unknown function \"probe\"; did you mean \"probes\""
+                  check ${base} "--set=output.functions=[{\"type\":\"probe\",\"name\":\"p\"}]" ${noMesh})
+numels_error_test(functionKeyCheckedBeforeTheMesh "output.functions\\[0\\]: unknown key \"feilds\" for probes; did you mean \"fields\""
+                  check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"p\",\"feilds\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]}]" ${noMesh})
+numels_error_test(functionNamesCollide "output.functions\\[1\\].name: two function objects are named \"p1\""
+                  check ${base} "--set=output.functions=[{\"type\":\"probes\",\"name\":\"p1\",\"fields\":[\"alpha\"],\"points\":[[0.5,0.5,0.05]]},{\"type\":\"lineSample\",\"name\":\"p1\",\"fields\":[\"alpha\"],\"start\":[0,0.5,0.05],\"end\":[1,0.5,0.05]}]")
+
+# numels list SECTION for the sections whose keys depend on the model, and a
+# plugin's listing shows how case.json writes it with its parameters.
+add_test(NAME errors.listSchemesSection COMMAND ${expectSuccess}
+         "  nonOrthogonalCorrection +one of +\"none\"" ${numels} list schemes)
+add_test(NAME errors.listSolversSection COMMAND ${expectSuccess}
+         "^model twoPhase, solvers.alpha:" ${numels} list solvers)
+add_test(NAME errors.listPhysicsSection COMMAND ${expectSuccess} "  velocity +any +\\(required\\)"
+         ${numels} list physics)
+add_test(NAME errors.listSchemeShowsHowToWriteIt COMMAND ${expectSuccess}
+         "schemes.convection.alpha: [{]\"type\":\"CICSAM\",\"kGamma\":1.0[}]" ${numels} list vof CICSAM)
+add_test(NAME errors.listLongKeyKeepsItsColumns COMMAND ${expectSuccess} "  checkpointWallInterval +number +0.0 +s +wall time"
+         ${numels} list output)
+add_test(NAME errors.listSolversFamilyByCaseKey COMMAND ${expectSuccess} "linearSolver cholmod" ${numels} list solvers cholmod)
+add_test(NAME errors.runHelpSaysSignals COMMAND ${expectSuccess} "130, 143 +stopped by SIGINT \\(Ctrl-C\\) or SIGTERM"
+         ${numels} run --help)
+set_tests_properties(errors.listSchemesSection errors.listSolversSection errors.listPhysicsSection
+                     errors.listSchemeShowsHowToWriteIt errors.listLongKeyKeepsItsColumns
+                     errors.listSolversFamilyByCaseKey errors.runHelpSaysSignals PROPERTIES LABELS "errors;quick")

@@ -11,9 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 
@@ -130,17 +132,33 @@ TEST(Restart, ShearFlowReproducesTheUninterruptedRun) {
 
 TEST(Restart, AFreshRunRemovesTheEarlierRunsFiles) {
     const auto dir = freshDir("fresh");
+    // A lineSample too: its files are named by time, so a stale one sorts last.
+    const std::string line =
+        R"(output.functions=[{"type":"lineSample","name":"centreline","fields":["alpha"],"start":[0.5,0.01,0.005],"end":[0.5,0.99,0.005],"nPoints":5}])";
     {
-        AlphaRun a("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=1", "time.writeInterval=0.25"}, dir);
+        AlphaRun a("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=1", "time.writeInterval=0.25", line},
+                   dir);
         a.loop->run();
     }
     ASSERT_TRUE(std::filesystem::exists(dir / "vtk" / "case_000004.vtu"));
-    AlphaRun b("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=0.5", "time.writeInterval=0.25"}, dir);
+    AlphaRun b("shearFlow", {"mesh.blocks.0.cells=[16,16,1]", "time.endTime=0.5", "time.writeInterval=0.25", line}, dir);
     b.loop->run();
     EXPECT_TRUE(std::filesystem::exists(dir / "vtk" / "case_000002.vtu"));
     EXPECT_FALSE(std::filesystem::exists(dir / "vtk" / "case_000003.vtu"));
     EXPECT_FALSE(std::filesystem::exists(dir / "vtk" / "case_000004.vtu"));
     EXPECT_EQ(readHistory(dir / "history" / "alpha.csv").back()[0], 0.5);
+    // Only the second run's samples are left (t = 0, 0.25, 0.5), and the log says what was removed.
+    std::vector<std::string> samples;
+    for (const auto& f : std::filesystem::directory_iterator(dir / "centreline")) samples.push_back(f.path().filename());
+    std::sort(samples.begin(), samples.end());
+    EXPECT_EQ(samples.size(), 3u) << ::testing::PrintToString(samples);
+    for (const auto& f : samples) {
+        const double t = std::stod(f.substr(f.rfind('_') + 1));
+        EXPECT_LE(t, 0.5 + 1e-12) << f << " is left from the earlier run";
+    }
+    std::ifstream log(dir / "log.txt");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("fresh run: removed the earlier run's " + dir.string()), std::string::npos) << text;
 }
 
 TEST(Restart, ACheckpointOfAnotherMeshIsRejected) {

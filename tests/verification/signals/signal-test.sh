@@ -37,6 +37,13 @@ for csv in "$work"/case/output/history/*.csv; do
 done
 rows=$(($(wc -l <"$history") - 1))
 last=$(tail -1 "$history" | cut -d, -f1)
+# The fields of the step it stopped after are written and listed in case.pvd.
+pvd="$work/case/output/case.pvd"
+vtu=$(grep -o 'file="[^"]*"' "$pvd" | tail -1 | cut -d'"' -f2)
+written=$(grep -o 'timestep="[^"]*"' "$pvd" | tail -1 | cut -d'"' -f2)
+[ -n "$vtu" ] && [ -f "$work/case/output/$vtu" ] || fail "case.pvd's last file \"$vtu\" is missing"
+awk -v a="$written" -v b="$last" 'BEGIN { d = a - b; exit !(b > 0 && d * d <= 1e-16 * b * b) }' ||
+    fail "the last fields written are of t = $written, not of the stop at t = $last"
 
 # Continue for a few steps more: rows follow on, none twice.
 end=$(awk -v t="$last" 'BEGIN { printf "%.17g", t + 0.02 }')
