@@ -27,6 +27,7 @@ constexpr const char* usage =
     "                                          read and validate everything, print mesh quality; solve nothing;\n"
     "                                          --ranks N also shows the decomposition for N ranks\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
+    "  numels list SECTION                     a section's keys (case, time, output, physics, schemes, solvers)\n"
     "  numels COMMAND --help                   a command's options and exit status\n"
     "  numels --version                        the version and git revision\n"
     "Plugins: the built-in folder, then every folder in NUMELS_PLUGIN_PATH (colon-separated),\n"
