@@ -5,6 +5,7 @@
 #include "algorithm/StopRequest.hpp"
 #include "linear/LinearSolver.hpp"
 #include "mesh/PolyMesh.hpp"
+#include "motion/MeshMotion.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/GlobalCells.hpp"
 
@@ -41,6 +42,7 @@ TimeLoop::TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::p
 void TimeLoop::checkBeforeMesh(const Case& c) {
     const time::TimeControl time(c.section("time"));
     c.section("output").validated(RunOutput::parameters({}), "output");
+    motion::makeMeshMotion(c.dict());  // its keys and DoF
     const Dict physics = c.section("physics");
     if (physics.has("model"))
         registry::Registry<SolverMode>::instance().entry(physics.get<std::string>("model"), physics.sub("model"));

@@ -207,6 +207,8 @@ TEST(DistributedRun, DamBreak3DGivesTheSerialResults) {
 
 // A moving mesh: the half-full still-water tank swaying and turning in its plane
 // (prescribed), so that its water sloshes; every rank places its part alike.
+// Compared at 1e-7 (measured 4.5e-8 on 2 ranks): as in the shear flow below,
+// alpha's weights are frozen at an iterate that depends on the sweep's order.
 TEST(DistributedRun, SwayingAndTurningTankGivesTheSerialResults) {
     expectSerialResultsOnEachDecomposition<TwoPhaseRun>(
         "stillWater",
@@ -214,7 +216,7 @@ TEST(DistributedRun, SwayingAndTurningTankGivesTheSerialResults) {
              {R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"yaw":{"type":"sine","amplitude":4,"period":0.6,"phase":90}})",
               R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.1",
               "time.writeInterval=0.05"}),
-        {"U", "p_rgh", "alpha"});
+        {"U", "p_rgh", "alpha"}, 1e-7);
 }
 
 // CICSAM's weights switch with the iterate (NVD), and the shear flow's 50
