@@ -9,14 +9,16 @@
 # about 2.2e-3 s at h = 0.04 m), so both take the same steps over the same
 # simulated time.
 #
-# Each size runs each code WARM = 3 steps and WARM + STEPS steps as whole
-# processes, the four runs alternated (numels, interFoam, numels, interFoam)
-# RUNS times; the cost of a step after the warm-up is the difference of the
-# two wall times over the difference of the steps (start-up, mesh reading and
-# the final write cancel), per cell; the whole process's wall / (cells *
-# steps) of the longer run is printed beside it. Medians over the RUNS, the
-# ratio numels / interFoam of each alternated set, and the exponent e of
-# T ~ N^e between consecutive sizes.
+# Each size runs each code for WARM + STEPS steps (WARM = 3) as a whole
+# process, the two codes alternated (numels, interFoam, numels, ...) RUNS
+# times. Every line either prints is stamped with the wall clock as it comes
+# (both flush a line at a time; numels prints every step with
+# output.progressInterval 0): the cost of a step is the time from the end of
+# step WARM to the end of the last step over the steps between, per cell,
+# start-up, mesh reading, AMG or GAMG set-up of the first steps and the final
+# write left out; the whole process's wall / (cells * steps) is printed
+# beside it. Medians over the RUNS, the ratio numels / interFoam of each
+# alternated pair, and the exponent e of T ~ N^e between consecutive sizes.
 #   tests/benchmarks/interfoam-scaling.sh [BUILD_DIR] [RUNS] [STEPS] [FACTOR]...   # default: build 3 10 1 2
 #   tests/benchmarks/interfoam-scaling.sh build 3 10 1 2 2.7                         # 10^6 cells too (slow)
 # numels: case.json's settings (Gamma for U, Crank-Nicolson, CICSAM, 2 outer
@@ -40,8 +42,10 @@ work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 case_json=$here/cases/damBreak3D/case.json
 p_rgh='{"type": "pcg", "preconditioner": "AMG", "tolerance": 1e-7}'
 now() { date +%s.%N; }
+stamp() { python3 -uc 'import sys, time
+for line in sys.stdin: sys.stdout.write("%.3f %s" % (time.time(), line))'; }
 
-echo "interfoam-scaling: $(date -u '+%Y-%m-%d %H:%M UTC'), $(uptime | sed 's/.*load/load/'), $runs runs of $warm and $((warm + steps)) steps a size"
+echo "interfoam-scaling: $(date -u '+%Y-%m-%d %H:%M UTC'), $(uptime | sed 's/.*load/load/'), $runs runs of $((warm + steps)) steps a size"
 results=$work/results.txt; : > "$results"
 for factor in "${factors[@]}"; do
   dir=$work/f$factor; mkdir -p "$dir"
@@ -56,29 +60,28 @@ for factor in "${factors[@]}"; do
   numels_args=(run "$ours" --set "mesh={\"type\":\"openfoam\",\"path\":\"$of/constant/polyMesh\"}"
                --set "initial.alpha.regions.0.min=[$water_x,-1,-1]" --set "initial.alpha.regions.0.max=[4,2,$water_z]"
                --set "time.adjustTimeStep=false" --set "time.deltaT=$dt" --set "solvers.p_rgh=$p_rgh"
-               --set "output.functions=[]")
+               --set "output.functions=[]" --set "output.progressInterval=0")
+  n=$((warm + steps)); end=$(python3 -c "print(repr($n * $dt))")
   for ((i = 0; i < runs; ++i)); do
-    for n in $warm $((warm + steps)); do
-      end=$(python3 -c "print(repr($n * $dt))")
-      t0=$(now); "$build/bin/numels" "${numels_args[@]}" --set "time.endTime=$end" --set "time.writeInterval=$end" \
-        > "$ours/log.$n" 2>&1 || { echo "numels failed:" >&2; tail -20 "$ours/log.$n" >&2; exit 1; }
-      t1=$(now)
-      cp "$ours/output/history/solver.csv" "$ours/solver.$n.csv"
-      (cd "$of" && foamListTimes -rm > /dev/null 2>&1
-       sed -i "s/^endTime .*/endTime         $end;/" system/controlDict
-       interFoam > "log.interFoam.$n" 2>&1) || { echo "interFoam failed:" >&2; tail -20 "$of/log.interFoam.$n" >&2; exit 1; }
-      t2=$(now)
-      numels_steps=$(($(wc -l < "$ours/solver.$n.csv") - 1))
-      foam_steps=$(grep -c "^Time = " "$of/log.interFoam.$n")
-      echo "$factor $i $n numels $numels_steps $(python3 -c "print($t1 - $t0)")" >> "$results"
-      echo "$factor $i $n interFoam $foam_steps $(python3 -c "print($t2 - $t1)")" >> "$results"
-    done
+    t0=$(now); "$build/bin/numels" "${numels_args[@]}" --set "time.endTime=$end" --set "time.writeInterval=$end" \
+      2>&1 | stamp > "$ours/log.$i" || { echo "numels failed:" >&2; tail -20 "$ours/log.$i" >&2; exit 1; }
+    t1=$(now)
+    (cd "$of" && foamListTimes -rm > /dev/null 2>&1
+     sed -i "s/^endTime .*/endTime         $end;/" system/controlDict
+     interFoam 2>&1 | stamp > "log.interFoam.$i") || { echo "interFoam failed:" >&2; tail -20 "$of/log.interFoam.$i" >&2; exit 1; }
+    t2=$(now)
+    # The stamps of the ends of steps WARM and the last: numels' "step N" lines, interFoam's ExecutionTime lines.
+    read -r numels_steps numels_timed < <(awk -v w=$warm '$2 == "step" {k++; t[k] = $1} END {print k, t[k] - t[w]}' "$ours/log.$i")
+    read -r foam_steps foam_timed < <(awk -v w=$warm '$2 == "ExecutionTime" {k++; t[k] = $1} END {print k, t[k] - t[w]}' "$of/log.interFoam.$i")
+    echo "$factor $i numels $numels_steps $numels_timed $(python3 -c "print($t1 - $t0)")" >> "$results"
+    echo "$factor $i interFoam $foam_steps $foam_timed $(python3 -c "print($t2 - $t1)")" >> "$results"
   done
-  numels_cells=$(sed -n 's/.*twoPhase: \([0-9]*\) cells.*/\1/p' "$ours/log.$((warm + steps))" | head -1)
+  cp "$ours/output/history/solver.csv" "$ours/solver.csv"
+  numels_cells=$(sed -n 's/.*twoPhase: \([0-9]*\) cells.*/\1/p' "$ours/log.0" | head -1)
   echo "$factor cells $foam_cells ${numels_cells:-?} $water_volume $dt" >> "$results"
-  python3 - "$ours/solver.$((warm + steps)).csv" "$of/log.interFoam.$((warm + steps))" "$warm" "$factor" >> "$results" <<'PY'
+  python3 - "$ours/solver.csv" "$of/log.interFoam.0" "$warm" "$factor" >> "$results" <<'PY'
 import csv, re, sys
-# Iterations over the timed steps (after the warm-up) of the longer run.
+# Iterations over the timed steps (after the warm-up) of the first run.
 rows = list(csv.DictReader(open(sys.argv[1])))[int(sys.argv[3]):]
 mean = lambda xs: sum(xs) / len(xs) if xs else float('nan')
 p = mean([float(r['p_rgh iterations']) for r in rows])
@@ -86,44 +89,38 @@ a = mean([float(r['alpha iterations']) for r in rows])
 u = mean([float(r['U iterations']) for r in rows])
 passes = mean([float(r['outer passes']) for r in rows]) if rows and 'outer passes' in rows[0] else 1
 volume = float(rows[-1]['water volume change']) if rows else float('nan')
-log = open(sys.argv[2]).read().split('\nTime = ')[1 + int(sys.argv[3]):]
+log = ''.join(l.split(' ', 1)[-1] for l in open(sys.argv[2])).split('\nTime = ')[1 + int(sys.argv[3]):]
 solves = [int(m) for s in log for m in re.findall(r'Solving for p_rgh.*No Iterations (\d+)', s)]
 print(sys.argv[4], 'iterations', f'{p:.1f}', f'{u:.1f}', f'{a:.1f}', f'{passes:.2f}', f'{volume:.1e}',
       f'{mean(solves):.1f}', f'{len(solves) / max(1, len(log)):.1f}')
 PY
 done
 
-python3 - "$results" "$warm" "$steps" <<'PY'
+python3 - "$results" "$warm" <<'PY'
 import math, statistics, sys
-warm, steps = int(sys.argv[2]), int(sys.argv[3])
+warm = int(sys.argv[2])
 runs, cells, its = {}, {}, {}
 for line in open(sys.argv[1]):
     w = line.split()
     if w[1] == 'cells': cells[w[0]] = w[2:]
     elif w[1] == 'iterations': its[w[0]] = w[2:]
-    else: runs.setdefault((w[0], int(w[1]), w[3]), {})[int(w[2])] = (int(w[4]), float(w[5]))
-factors = list(cells)
-print(f"\n| cells (blockMesh / numels) | dt [s] | code | steps | us/cell/step after warm-up | whole process us/cell/step "
-      f"| numels / interFoam | exponent | p_rgh iterations a solve | p_rgh solves a step |")
+    else: runs.setdefault((w[0], w[2]), []).append((int(w[3]), float(w[4]), float(w[5])))
+print(f"\n| cells (blockMesh / numels) | dt [s] | code | steps | us/cell/step after {warm} steps (runs) | whole process "
+      f"us/cell/step | numels / interFoam (pairs) | exponent | p_rgh iterations a solve | p_rgh solves a step |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 last, notes = {}, []
-for f in factors:
+for f in cells:
     foam_cells, numels_cells, volume, dt = cells[f]
     n = int(foam_cells)
-    cost, whole = {}, {}
-    for code in ('numels', 'interFoam'):
-        cost[code], whole[code] = [], []
-        for i in sorted({k[1] for k in runs if k[0] == f}):
-            (ns, ts), (nl, tl) = runs[(f, i, code)][warm], runs[(f, i, code)][warm + steps]
-            cost[code].append((tl - ts) / (n * (nl - ns)) * 1e6)
-            whole[code].append(tl / (n * nl) * 1e6)
+    cost = {code: [t / (n * (k - warm)) * 1e6 for k, t, _ in runs[(f, code)]] for code in ('numels', 'interFoam')}
+    whole = {code: [t / (n * k) * 1e6 for k, _, t in runs[(f, code)]] for code in ('numels', 'interFoam')}
     ratios = [a / b for a, b in zip(cost['numels'], cost['interFoam'])]
     it = its[f]
     for code in ('numels', 'interFoam'):
         c = statistics.median(cost[code])
         # A step costs T = c N, so T ~ N^e gives e = 1 + log(c / c_last) / log(N / N_last).
         e = f"{1 + math.log(c / last[code][0]) / math.log(n / last[code][1]):.2f}" if code in last else ""
-        nsteps = runs[(f, 0, code)][warm + steps][0]
+        nsteps = '/'.join(sorted({str(k) for k, _, _ in runs[(f, code)]}))
         ratio = f"{statistics.median(ratios):.2f} ({', '.join(f'{r:.2f}' for r in ratios)})" if code == 'numels' else ""
         pits = f"{it[0]} (a step's last)" if code == 'numels' else it[5]
         solves = f"{it[3]} (outer passes)" if code == 'numels' else it[6]
