@@ -56,7 +56,7 @@ ParamSpec AlphaTransport::schemesParameters() {
 ParamSpec AlphaTransport::solverParameters() { return AlphaEquation::parameters(); }
 
 AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& physicsSection)
-    : mesh_(context.mesh), time_(context.time), alpha_("alpha", context.mesh, 0.0) {
+    : mesh_(context.mesh), time_(context.time), alpha_("alpha", context.mesh, 0.0), U_("U", context.mesh, Vec3::Zero()) {
     const Case& c = context.theCase;
     const Dict physics = physicsSection.validated(physicsParameters(), "physics");
     velocity_ = registry::Registry<fields::VelocityField>::instance().create({}, physics.sub("velocity"));
@@ -95,6 +95,14 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
 
     fvm::prescribedFlux(mesh_, *velocity_, time_.time(), flux_);
     alpha_.updateBoundary(time_.time());
+    // U is not solved for; zeroGradient gives its face values to whatever samples it.
+    nlohmann::json velocityBoundary = nlohmann::json::object();
+    for (const auto& patch : mesh_.patches())
+        if (patch.type != mesh::PatchType::empty && patch.type != mesh::PatchType::symmetry)
+            velocityBoundary[patch.name] = {{"U", "zeroGradient"}};
+    fields::buildBoundary(U_, Dict::fromJson(velocityBoundary, boundary.file(), "boundary"), context.store);
+    updateVelocityField(time_.time());
+    context.store.addVector("U", &U_);
     alpha0_.assign(alpha_.values().begin(), alpha_.values().end());
 
     context.state.add("alpha", alpha_.values());
@@ -102,7 +110,13 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
     context.state.addFaceFlux("phi", flux_);
 }
 
+void AlphaTransport::updateVelocityField(double t) {
+    for (Index c = 0; c < mesh_.nCells(); ++c) U_[c] = velocity_->value(mesh_.geometry().C[c], t);
+    U_.correctBoundary();
+}
+
 void AlphaTransport::stateRestored(double t) {
+    updateVelocityField(t);
     alpha_.updateBoundary(t);
     alpha_.correctBoundary();
 }
@@ -123,7 +137,8 @@ double AlphaTransport::flowPass(int) {
 
 void AlphaTransport::transport(double, double deltaT) { equation_->solve(flux_, deltaT); }
 
-void AlphaTransport::finishStep(double) {
+void AlphaTransport::finishStep(double deltaT) {
+    updateVelocityField(time_.time() + deltaT);
     minAlpha_ = 1e300;
     maxAlpha_ = -1e300;
     std::string found;
@@ -149,14 +164,7 @@ std::vector<io::CellArray> AlphaTransport::fieldArrays(const std::vector<std::st
     std::vector<io::CellArray> arrays;
     for (const auto& n : names) {
         if (n == "alpha") arrays.push_back({"alpha", 1, alpha_.values()});
-        if (n == "U") {
-            U_.resize(3 * mesh_.nCells());
-            for (Index c = 0; c < mesh_.nCells(); ++c) {
-                const Vec3 u = velocity_->value(mesh_.geometry().C[c], time_.time());
-                for (int k = 0; k < 3; ++k) U_[3 * c + k] = u[k];
-            }
-            arrays.push_back({"U", 3, U_});
-        }
+        if (n == "U") arrays.push_back({"U", 3, std::span<const double>(U_.values().data()->data(), 3 * mesh_.nCells())});
     }
     return arrays;
 }

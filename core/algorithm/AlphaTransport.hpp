@@ -59,7 +59,10 @@ private:
     std::vector<double> alpha0_;
     std::vector<double> flux_;  ///< face flux of the prescribed velocity, "phi" for the boundary conditions
     std::unique_ptr<AlphaEquation> equation_;
-    std::vector<double> work_, U_;
+    std::vector<double> work_;
+    fields::CellField<Vec3> U_;  ///< the prescribed velocity at the cell centres, for output and sampling
+    /// U_ at time t.
+    void updateVelocityField(double t);
     double volume_ = 0, minAlpha_ = 0, maxAlpha_ = 0;
     double fluxSeconds_ = 0;
 };

@@ -47,7 +47,7 @@ RunOutput::RunOutput(const Dict& section, const mesh::PolyMesh& mesh, std::files
 void RunOutput::makeFunctions(const fields::FieldStore& store, const std::vector<std::string>& reserved,
                               std::optional<double> resumeAfter) {
     // output/vtk and output/history are the run's own folders.
-    std::vector<std::string> taken{"vtk", "history", "log", "case", "lastGood"};
+    std::vector<std::string> taken{"vtk", "history", "log", "case", "lastGood", "log.txt", "case.pvd", "lastGood.vtu"};
     taken.insert(taken.end(), reserved.begin(), reserved.end());
     std::vector<std::string> names;
     for (const Dict& f : functionDicts_) {

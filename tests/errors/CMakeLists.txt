@@ -260,3 +260,7 @@ add_test(NAME errors.runHelpSaysSignals COMMAND ${expectSuccess} "130, 143 +stop
 set_tests_properties(errors.listSchemesSection errors.listSolversSection errors.listPhysicsSection
                      errors.listSchemeShowsHowToWriteIt errors.listLongKeyKeepsItsColumns
                      errors.listSolversFamilyByCaseKey errors.runHelpSaysSignals PROPERTIES LABELS "errors;quick")
+
+# A function object named as one of the run's own files.
+numels_error_test(functionNamedAsTheLog "the name \"log.txt\" is taken by the run's own output"
+                  check ${base} "--set=output.functions=[{\"type\":\"lineSample\",\"name\":\"log.txt\",\"fields\":[\"alpha\"],\"start\":[0,0.5,0.05],\"end\":[1,0.5,0.05]}]")

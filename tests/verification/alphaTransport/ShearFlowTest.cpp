@@ -74,5 +74,21 @@ TEST(ShearFlow, UpwindIsBoundedAndConservative) {
     EXPECT_LE(e.maxAlpha, 1.0 + 1e-12);
 }
 
+// Probes sample the prescribed velocity the mode writes as U: at a cell
+// centre, its value there at the probe's time (singleVortex, T = 2).
+TEST(ShearFlow, ProbesSampleThePrescribedVelocity) {
+    AlphaRun r("shearFlow", {"mesh.blocks.0.cells=[32,32,1]", "time.endTime=0.05",
+                             R"(output.functions=[{"type":"probes","name":"u","fields":["U"],"interpolation":"cell","points":[[0.296875,0.703125,0.005]]}])"});
+    r.loop->run();
+    const auto table = ReferenceTable::read(r.outputDir / "history" / "u.csv");
+    const double t = table.column("t [s]").back(), x = 0.296875, y = 0.703125;
+    const double pi = 3.14159265358979323846, cosine = std::cos(pi * t / 2.0);
+    const double u = 2.0 * std::pow(std::sin(pi * x), 2) * std::sin(pi * y) * std::cos(pi * y) * cosine;
+    const double v = -2.0 * std::pow(std::sin(pi * y), 2) * std::sin(pi * x) * std::cos(pi * x) * cosine;
+    ASSERT_GT(std::abs(u), 0.1);
+    EXPECT_NEAR(table.column("U_x@0").back(), u, 1e-9);
+    EXPECT_NEAR(table.column("U_y@0").back(), v, 1e-9);
+}
+
 }  // namespace
 }  // namespace numels::verification
