@@ -16,10 +16,10 @@ foreach(ranks 1 2 4)
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1"
                        RESOURCE_LOCK mpi)
 endforeach()
-# Four busy ranks on two cores stall each other whenever another test takes
-# a core (a 4-rank run took 21 s alone and timed out at 300 s beside the
-# suite): they run alone.
-set_tests_properties(DistributedRun.ranks4 PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+# Busy ranks on two cores stall each other whenever another test takes a
+# core (a 4-rank run took 21 s alone and timed out at 300 s beside the suite,
+# and a 2-rank one beside two suites): they run alone.
+set_tests_properties(DistributedRun.ranks2 DistributedRun.ranks4 PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 
 # The user's command: mpirun -np 2 numels run CASE, and --restart across rank counts.
 add_test(NAME DistributedRun.CommandLineOnTwoRanksWritesWhatOneProcessWrites
