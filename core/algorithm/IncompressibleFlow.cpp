@@ -39,7 +39,10 @@ ParamSpec IncompressibleFlow::schemesParameters() {
     s.choice("time", {"Euler", "CrankNicolson"}, "CrankNicolson", "time scheme of the momentum equation")
         .optional("convection", ParamType::object, nlohmann::json{{"U", "Gamma"}}, "",
                   "face interpolation of U: {\"U\": \"Gamma\"}")
-        .optional("gradient", ParamType::any, "Gauss", "", "gradient scheme (family gradient)");
+        .optional("gradient", ParamType::any, "Gauss", "", "gradient scheme (family gradient)")
+        .optional("ddtCorrection", ParamType::boolean, true, "",
+                  "carry the old face flux's departure from the interpolated velocity into the projection "
+                  "(as OpenFOAM's ddtCorr), so that steady states do not depend on the time step");
     fvm::declareNonOrthogonalCorrection(s);
     return s;
 }
@@ -128,6 +131,11 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
     pressure_ = std::make_unique<PressureCorrector>(p_, *gradient_, *laplacian_, std::move(solverP), nNonOrth,
                                                     parallel::ownedLocalCell(mesh_, pRefCell),
                                                     solvers.get<double>("pRefValue"));
+    if (schemes.get<bool>("ddtCorrection")) {
+        oldFlux_ = std::make_unique<OldFluxCorrection>(mesh_, theta_);
+        carriedFlux_.assign(nF, 0.0);
+        pressure_->setCarriedFlux(carriedFlux_);
+    }
     context.store.addSolveStats("U", momentum_->statsPointer());
     context.store.addSolveStats("p", pressure_->statsPointer());
 
@@ -163,11 +171,15 @@ double IncompressibleFlow::courant(double deltaT) { return fvm::maxCourant(mesh_
 
 void IncompressibleFlow::beginStep(double t, double deltaT) {
     std::copy(U_.values().begin(), U_.values().end(), Ustart_.begin());
+    std::fill(pressureCoefficient_.begin(), pressureCoefficient_.end(), deltaT / rho_);
+    if (oldFlux_) {
+        pressure_->departure(pressureCoefficient_, carriedFlux_);  // P(p^n), kept by beginStep
+        oldFlux_->beginStep(flux_, U_.values(), carriedFlux_);
+    }
     momentum_->beginStep(flux_, nuFace_, deltaT);  // with the boundary values of t^n
     U_.updateBoundary(t + deltaT);
     p_.updateBoundary(t + deltaT);
     momentum_->syncComponents();
-    std::fill(pressureCoefficient_.begin(), pressureCoefficient_.end(), deltaT / rho_);
 }
 
 double IncompressibleFlow::flowPass(int) {
@@ -176,6 +188,7 @@ double IncompressibleFlow::flowPass(int) {
     const auto t0 = Clock::now();
     pressure_->pressureAcceleration(1.0 / rho_, acceleration_);
     momentum_->predict(flux_, nuFace_, acceleration_, dt);
+    if (oldFlux_) oldFlux_->carried(momentum_->implicitRate(), dt, carriedFlux_);
     const auto t1 = Clock::now();
     pressure_->correct(U_, acceleration_, pressureCoefficient_, 1.0 / rho_, dt, flux_);
     momentum_->zeroUnsolved(U_);  // the unsolved direction of a 2-D case stays exactly zero

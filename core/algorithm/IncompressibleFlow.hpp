@@ -9,14 +9,17 @@
 //              with the flux and boundary values of t^n; boundaries to t + dt
 //   flowPass   (repeated nOuterCorrectors times, so that the convecting flux
 //              and the pressure are those of the new time level)
-//              momentum predictor u*, then projection: new p, flux F and u
+//              momentum predictor u*, then projection: new p, flux F and u,
+//              with the old flux's departure from the interpolated velocity
+//              carried into the predicted flux (schemes.ddtCorrection)
 //   finishStep continuity error, change of U, non-finite check
 //   "physics": {"model": "incompressible", "phase1": {"name": "water", "rho": 1, "nu": 0.01}},
 //   "schemes": {"time": "CrankNicolson", "convection": {"U": "Gamma"}, "gradient": "Gauss",
-//               "nonOrthogonalCorrection": "overRelaxed"},
+//               "nonOrthogonalCorrection": "overRelaxed", "ddtCorrection": true},
 //   "solvers": {"U": {"type": "bicgstab"}, "p": {"type": "cholmod"}, "nOuterCorrectors": 2}
 #include "Export.hpp"
 #include "algorithm/MomentumPredictor.hpp"
+#include "algorithm/OldFluxCorrection.hpp"
 #include "algorithm/PressureCorrector.hpp"
 #include "algorithm/SolverMode.hpp"
 
@@ -74,8 +77,9 @@ private:
     std::unique_ptr<fvm::Laplacian> laplacian_;
     std::unique_ptr<MomentumPredictor> momentum_;
     std::unique_ptr<PressureCorrector> pressure_;
+    std::unique_ptr<OldFluxCorrection> oldFlux_;  ///< null with schemes.ddtCorrection false
 
-    std::vector<double> nuFace_, pressureCoefficient_, work_;
+    std::vector<double> nuFace_, pressureCoefficient_, work_, carriedFlux_;
     std::vector<Vec3> acceleration_, Ustart_, Upass_;
     double continuityError_ = 0, change_ = 0, outerResidual_ = 0;
     bool steady_ = false;

@@ -52,6 +52,7 @@ MomentumPredictor::MomentumPredictor(fields::CellField<Vec3>& U, std::unique_ptr
     inflow_.assign(mesh_.nFaces() - mesh_.nInternalFaces(), 0.0);
     gradComponent_.assign(nC, Vec3::Zero());
     netMass_.assign(nC, 0.0);
+    implicitRate_.assign(nC, 0.0);
 }
 
 void MomentumPredictor::syncComponents() {
@@ -117,6 +118,11 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
         if (convectiveForm)
             for (Index c = 0; c < nC; ++c) eq_.diag[c] -= theta_ * netMass_[c];
         laplacian_.assemble(nuFace, comp, gradComponent_, eq_, theta_);
+        if (k == directions_.front())
+            for (Index c = 0; c < nC; ++c) {
+                const double m = convectiveForm ? density_[c] * V[c] : V[c];
+                implicitRate_[c] = eq_.diag[c] / m - 1.0 / deltaT;
+            }
         A_.fill(eq_);
         std::copy(comp.values().begin(), comp.values().end(), x_.begin());
         stats_ = solver_->solve(A_, eq_.source, x_);

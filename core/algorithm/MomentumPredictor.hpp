@@ -72,6 +72,11 @@ public:
     void zeroUnsolved(fields::CellField<Vec3>& U) const;
     const linear::SolveStats& stats() const { return stats_; }
     const linear::SolveStats* statsPointer() const { return &stats_; }
+    /// The last predict's implicit operator per unit mass, per cell [1/s]: the
+    /// first solved component's diagonal without the time term, over the
+    /// cell's mass (or volume). 1/r is the time a cell's velocity takes to
+    /// relax under convection and diffusion alone.
+    std::span<const double> implicitRate() const { return implicitRate_; }
 
 private:
     void faceWeights(const fields::CellField<double>& component, std::span<const double> flux, double deltaT);
@@ -92,7 +97,7 @@ private:
     std::vector<double> beta_, div_, work_, x_, inflow_;
     std::vector<Vec3> gradComponent_;
     std::array<std::vector<Vec3>, 3> gradAll_;
-    std::vector<double> netMass_;
+    std::vector<double> netMass_, implicitRate_;
     std::span<const double> density_;
     std::span<const Vec3> source_;
     linear::SolveStats stats_{};

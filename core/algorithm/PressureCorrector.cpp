@@ -72,6 +72,7 @@ void PressureCorrector::predictedFlux(fields::CellField<Vec3>& U, std::span<cons
         fluxHat_[f] = (g.w[f] * U[own[f]] + (1.0 - g.w[f]) * U[nei[f]]).dot(g.Sf[f]);
     });
     for (Index f = nInternal; f < nF; ++f) fluxHat_[f] = U.boundaryFaceValue(f).dot(g.Sf[f]);
+    if (!carried_.empty()) parallel::forEach(nF, [&](Index f) { fluxHat_[f] += carried_[f]; });
 }
 
 void PressureCorrector::solve(std::span<const double> faceCoefficient, std::span<double> flux) {
@@ -111,6 +112,18 @@ void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3
     parallel::forEach(mesh_.nCells(), [&](Index c) { U[c] -= deltaT * inverseRho * gradP_[c]; });
     halo_.update(U.values());  // the second ghost layer's gradient is not its owner's
     U.correctBoundary();
+}
+
+void PressureCorrector::departure(std::span<const double> faceCoefficient, std::span<double> departure) {
+    const auto& g = mesh_.geometry();
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    gradient_.gradientOf(p_, gradP_);
+    laplacian_.faceFlux(faceCoefficient, p_, gradP_, lapFlux_);
+    parallel::forEach(mesh_.nInternalFaces(), [&](Index f) {
+        const Vec3 gradFace = g.w[f] * gradP_[own[f]] + (1.0 - g.w[f]) * gradP_[nei[f]];
+        departure[f] = -(lapFlux_[f] - faceCoefficient[f] * gradFace.dot(g.Sf[f]));
+    });
 }
 
 void PressureCorrector::faceAcceleration(std::span<const double> inverseRhoFace, std::span<const double> bodyForce,

@@ -3,7 +3,7 @@
 // collocated grid with a compact face gradient (no checkerboard):
 //   u^ = u* - dt a_p                    the predicted velocity without the old
 //                                       pressure acceleration a_p = -grad(p)/rho
-//   F^ = interpolate(u^).Sf             inside; on the boundary u^ through the
+//   F^ = interpolate(u^).Sf [+ carried]  inside; on the boundary u^ through the
 //                                       velocity's conditions (an outlet's
 //                                       zeroGradient sees u^, not u*)
 //   div(k_f grad p) = div F^            k_f = dt/rho per face, with the deferred
@@ -66,6 +66,13 @@ public:
                          std::span<const double> bodyForce, const fvm::FaceReconstruction& reconstruction,
                          double deltaT, std::span<double> flux);
 
+    /// A flux per face added to the predicted flux F^ of every projection
+    /// (the carried old flux, OldFluxCorrection); the span outlives this.
+    void setCarriedFlux(std::span<const double> carried) { carried_ = carried; }
+    /// The departure of the flux a projection with the current p gives from
+    /// the interpolated velocity it gives, -(k snGrad(p) |S| - interpolate(k grad p).S)
+    /// per internal face (k = `faceCoefficient`, dt/rho), into `departure`.
+    void departure(std::span<const double> faceCoefficient, std::span<double> departure);
     /// The value pRefCell is pinned to when no boundary fixes the level.
     void setReferenceValue(double value) { pRefValue_ = value; }
     /// Whether the last solve's boundary conditions fixed the level of p.
@@ -93,6 +100,7 @@ private:
     fvm::LduSystem eq_;
     std::vector<double> div_, x_, fluxHat_, lapFlux_, faceForce_, ones_;
     std::vector<Vec3> gradP_, accelerationNew_;
+    std::span<const double> carried_;
     linear::SolveStats stats_{};
     parallel::HaloExchange halo_;
 };

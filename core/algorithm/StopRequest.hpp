@@ -3,7 +3,9 @@
 // batch queue's time limit): the handlers only note the signal; the time loop
 // looks at the note after each whole step, writes the fields, the histories'
 // last rows and a checkpoint, says so, and ends with StopRequested, which
-// main turns into the exit status 128 + signal (130, 143), as shells do.
+// main turns into the exit status 128 + signal (130, 143), as shells do. The
+// first signal says on stderr that the run stops after the step; a second
+// one takes the signal's default action and ends the process at once.
 // Installed by `numels run`; a library user who does not install them keeps
 // the default behaviour of the signals.
 #include "Export.hpp"

@@ -69,9 +69,11 @@ bool TimeLoop::step() {
     if (time_.shortenedFixedStep() && ++shortenedSteps_ <= 3) {
         char line[200];
         std::snprintf(line, sizeof(line),
-                      "note: step %ld is %.9g s, not the fixed %.9g s, to land on a write or end time "
-                      "(time.writeControl runTime keeps the step)%s",
+                      "note: step %ld is %.9g s, not the fixed %.9g s, to land on %s%s",
                       time_.step() + 1, dt, case_.section("time").get<double>("deltaT"),
+                      time_.landsOnWriteTimes()
+                          ? "a write or end time (time.writeControl runTime keeps the step between write times)"
+                          : "the end time",
                       shortenedSteps_ == 3 ? "; further such steps are not listed" : "");
         log_.info(line);
     }

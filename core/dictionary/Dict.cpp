@@ -272,10 +272,10 @@ template <class T> T Dict::as() const { return convert<T>(node(), *this, ""); }
 template <class T> T Dict::getOr(const std::string& key, const T& fallback) const {
     if (node().is_object() && node().contains(key)) return get<T>(key);
     if constexpr (std::is_same_v<T, Vec3>)
-        notes_->lines.push_back(path(key) + " = [" + std::to_string(fallback.x()) + ", " + std::to_string(fallback.y()) +
+        notes_->note(path(key) + " = [" + std::to_string(fallback.x()) + ", " + std::to_string(fallback.y()) +
                                 ", " + std::to_string(fallback.z()) + "] (default)");
     else if constexpr (std::is_same_v<T, std::string> || std::is_arithmetic_v<T>)
-        notes_->lines.push_back(path(key) + " = " + show(Json(fallback)) + " (default)");
+        notes_->note(path(key) + " = " + show(Json(fallback)) + " (default)");
     return fallback;
 }
 
@@ -333,7 +333,7 @@ Dict Dict::validated(const ParamSpec& spec, const std::string& what) const {
         if (p.required) fail("missing required key \"" + p.name + "\" (" + p.description + ") for " + what);
         if (p.defaultValue) {
             filled[p.name] = *p.defaultValue;
-            notes_->lines.push_back(path(p.name) + " = " + show(*p.defaultValue) + " (default)");
+            notes_->note(path(p.name) + " = " + show(*p.defaultValue) + " (default)");
         }
     }
     return Dict(std::make_shared<Json>(std::move(filled)), Json::json_pointer(), file_, path_, notes_);

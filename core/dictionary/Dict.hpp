@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <algorithm>
 #include <vector>
 
 namespace numels::dictionary {
@@ -25,6 +26,10 @@ namespace numels::dictionary {
 /// the --set overrides applied (errors in their values name them).
 struct Notes {
     std::vector<std::string> lines;
+    /// Keeps `line` once: a section read twice notes its defaults once.
+    void note(std::string line) {
+        if (std::find(lines.begin(), lines.end(), line) == lines.end()) lines.push_back(std::move(line));
+    }
     /// Key path (as path() spells it, e.g. mesh.blocks[0].cells) and the KEY=VALUE given.
     std::vector<std::pair<std::string, std::string>> overrides;
 };

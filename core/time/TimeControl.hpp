@@ -36,6 +36,8 @@ public:
     /// True when the last chooseDeltaT shortened a fixed step to land on a
     /// write or end time (time.writeControl adjustableRunTime), for the log.
     bool shortenedFixedStep() const { return shortened_; }
+    /// Whether steps are shortened to land on write times (writeControl adjustableRunTime) or on endTime only.
+    bool landsOnWriteTimes() const { return landOnWrites_; }
     /// t += deltaT.
     void advance();
     /// True when the time just reached is a write time (or the end).

@@ -71,5 +71,41 @@ TEST(Cavity, GhiaRe100On64CellsWithinOnePercentRms) {
     EXPECT_LT(worstContinuity, 1e-9);
 }
 
+// The steady state of the fractional step does not depend on the time step
+// once the old flux's departure from the interpolated velocity is carried
+// (schemes.ddtCorrection): 16^2 at Re 100, dt 0.02 and 0.005 (lid Courant
+// number 0.32 and 0.08), each run until max|dU/dt| / max|U| < 1e-9 1/s.
+// Without the correction the face flux keeps a term dt/rho (snGrad p -
+// interpolated grad p).S, and the two steady states part by its size.
+double steadyStateChange(bool ddtCorrection) {
+    std::vector<std::vector<Vec3>> steady;
+    for (const char* dt : {"0.02", "0.005"}) {
+        FlowRun r("cavity", {"mesh.blocks.0.cells=[16,16,1]", "output.functions=[]", "time.adjustTimeStep=false",
+                             std::string("time.deltaT=") + dt, "time.endTime=200", "solvers.steadyTolerance=1e-9",
+                             "solvers.U.tolerance=1e-13", std::string("schemes.ddtCorrection=") +
+                                 (ddtCorrection ? "true" : "false")});
+        r.run();
+        EXPECT_TRUE(r.solver->steady()) << "dt " << dt;
+        steady.emplace_back(r.solver->U().values().begin(), r.solver->U().values().end());
+    }
+    double change = 0;
+    for (std::size_t c = 0; c < steady[0].size(); ++c) change = std::max(change, (steady[0][c] - steady[1][c]).norm());
+    return change;  // in lid-speed units (the lid moves at 1 m/s)
+}
+
+TEST(Cavity, SteadyStateDoesNotDependOnTheTimeStep) {
+    const double change = steadyStateChange(true);
+    recordMeasure("max |U(dt 0.02) - U(dt 0.005)| of the steady 16^2 cavity [lid speeds]", change, "<", 1e-6,
+                  "issue 7: a steady state independent of dt");
+    EXPECT_LT(change, 1e-6);
+}
+
+TEST(Cavity, WithoutTheDdtCorrectionTheSteadyStateMovesWithTheTimeStep) {
+    const double change = steadyStateChange(false);
+    recordMeasure("max |U(dt 0.02) - U(dt 0.005)|, no ddtCorrection [lid speeds]", change, ">", 1e-2,
+                  "the projection's dt h^2 flux term");
+    EXPECT_GT(change, 1e-2);
+}
+
 }  // namespace
 }  // namespace numels::verification

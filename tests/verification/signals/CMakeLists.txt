@@ -11,3 +11,8 @@ foreach(sig INT TERM)
   set_tests_properties(Signals.SIG${sig}KeepsWholeHistoriesAndACheckpoint PROPERTIES
                        LABELS "verification;quick" PASS_REGULAR_EXPRESSION "PASS: SIG${sig}" FAIL_REGULAR_EXPRESSION "FAIL:")
 endforeach()
+
+add_test(NAME Signals.ASecondSIGINTStopsAtOnce
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/second-signal-test.sh $<TARGET_FILE:numels> ${PROJECT_SOURCE_DIR}/cases/cavity)
+set_tests_properties(Signals.ASecondSIGINTStopsAtOnce PROPERTIES
+                     LABELS "verification;quick" PASS_REGULAR_EXPRESSION "PASS:" FAIL_REGULAR_EXPRESSION "FAIL:")

@@ -7,6 +7,7 @@
 // 2. After 5 periods, the velocity against the periodic exact solution
 //    u = exp(-k y) sin(w t - k y), k = sqrt(w / 2 nu).
 #include "CaseRunner.hpp"
+#include "Record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,54 @@ TEST(StokesLayer, MatchesTheExactOscillationAndConvergesAtSecondOrder) {
     const double order = std::log2(difference(u40, u80) / difference(u80, u160));
     RecordProperty("spatialOrder", std::to_string(order));
     EXPECT_GT(order, 1.8);
+}
+
+// 3. The same kind of time-dependent boundary value where the pressure
+//    matters: the 32^2 cavity at Re 100 whose lid starts smoothly from rest,
+//    u = (1 - cos(2 pi t / 1 s)) / 2, to t = 0.5 s over fixed steps 0.01 ...
+//    0.00125 s; RMS differences of U between successive halvings. While the
+//    projection set the face flux's departure from the interpolated velocity
+//    afresh each step, Crank-Nicolson's order read 0.4 here (measured:
+//    differences 1.9e-3, 1.5e-3, 1.1e-3); carrying it (schemes.ddtCorrection,
+//    algorithm/OldFluxCorrection.hpp) gives 9.4e-6, 2.3e-6, 5.7e-7: 2.03, 2.01.
+std::vector<double> oscillatingLidDifferences(bool ddtCorrection) {
+    std::vector<std::vector<Vec3>> U;
+    for (double dt : {0.01, 0.005, 0.0025, 0.00125}) {
+        FlowRun r("cavity", {"mesh.blocks.0.cells=[32,32,1]", "output.functions=[]", "time.adjustTimeStep=false",
+                             "time.deltaT=" + exactNumber(dt), "time.endTime=0.5", "time.writeInterval=0.5",
+                             "solvers.steadyTolerance=0", "solvers.U.tolerance=1e-13",
+                             R"(boundary.lid.U={"type": "oscillatingFixedValue", "mean": [0.5, 0, 0],
+                                                "amplitude": [0.5, 0, 0], "period": 1, "phase": -90})",
+                             std::string("schemes.ddtCorrection=") + (ddtCorrection ? "true" : "false")});
+        r.run();
+        U.emplace_back(r.solver->U().values().begin(), r.solver->U().values().end());
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i + 1 < U.size(); ++i) {
+        double d = 0;
+        for (std::size_t c = 0; c < U[i].size(); ++c) d += (U[i][c] - U[i + 1][c]).squaredNorm();
+        out.push_back(std::sqrt(d / static_cast<double>(U[i].size())));
+    }
+    return out;
+}
+
+TEST(OscillatingLid, CrankNicolsonIsSecondOrderInTimeInTheCavity) {
+    const auto d = oscillatingLidDifferences(true);
+    for (std::size_t i = 0; i + 1 < d.size(); ++i) {
+        const double order = std::log2(d[i] / d[i + 1]);
+        RecordProperty("order" + std::to_string(i), std::to_string(order));
+        recordMeasure("observed order in time, oscillating-lid cavity, pair " + std::to_string(i), order, ">=", 1.8,
+                      "second order (self-convergence)");
+        EXPECT_GE(order, 1.8) << i;
+    }
+}
+
+TEST(OscillatingLid, WithoutTheDdtCorrectionTheOrderIsBelowOne) {
+    const auto d = oscillatingLidDifferences(false);
+    const double order = std::log2(d[1] / d[2]);
+    recordMeasure("observed order in time, oscillating-lid cavity, no ddtCorrection", order, "<", 1.0,
+                  "the dt h^2 term of the projection's flux dominates");
+    EXPECT_LT(order, 1.0);
 }
 
 }  // namespace

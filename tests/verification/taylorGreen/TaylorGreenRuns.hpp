@@ -8,11 +8,11 @@
 //    here, so at larger dt they cancel and the orders read high (README).
 //  * Temporal order: on a fixed 64^2 grid, from successive halvings of dt,
 //    so the space error cancels: order = log2(|U_dt - U_dt/2| / |U_dt/2 - U_dt/4|).
-//    This runs at Re = 10 (nu = 0.1, to t = 0.1 s), where the flow decays
-//    fast enough for the time error to dominate. The momentum interpolation
-//    leaves a term of order dt h^2 in the face flux (as OpenFOAM's does): at
-//    Re = 100 on 32^2 and 64^2 it is larger than Crank-Nicolson's dt^2 error over the
-//    dt range here, and the fixed-grid order reads about 1 (README).
+//    At Re = 10 (nu = 0.1, to t = 0.1 s) on 64^2, and at Re = 100 (to
+//    t = 0.5 s) on 32^2, where the vortex decays slowly and Crank-Nicolson's
+//    own dt^2 error is small: there the projection's dt h^2 term in the face
+//    flux made the order about 1 until the old flux's departure was carried
+//    (schemes.ddtCorrection, algorithm/OldFluxCorrection.hpp).
 #pragma once
 #include "CaseRunner.hpp"
 #include "Record.hpp"
@@ -123,14 +123,25 @@ inline void recordSpatialOrder(const std::vector<int>& grids, std::size_t i, dou
                   order, comparison, tolerance, "second order (exact solution)");
 }
 
-inline double temporalOrder(const std::string& timeScheme, int n) {
+struct TemporalSeries {
+    double nu = 0.1, endTime = 0.1;
+    std::vector<double> deltaT{0.02, 0.01, 0.005};  ///< three steps, each half the one before
+    std::vector<std::string> overrides{};
+    std::string label = "Re 10";
+};
+
+inline double temporalOrder(const std::string& timeScheme, int n, const TemporalSeries& series = {}) {
     std::vector<Result> runs;
-    for (double dt : {0.02, 0.01, 0.005}) runs.push_back(run(n, dt, timeScheme, 0.1, 0.1));
+    for (double dt : series.deltaT) {
+        std::vector<std::string> overrides = series.overrides;
+        runs.push_back(run(n, dt, timeScheme, series.nu, series.endTime, overrides));
+    }
     const double e1 = difference(runs[0], runs[1]), e2 = difference(runs[1], runs[2]);
     const double order = std::log2(e1 / e2);
     testing::Test::RecordProperty("temporalDifferences", std::to_string(e1) + " " + std::to_string(e2));
     testing::Test::RecordProperty("temporalOrder", std::to_string(order));
-    recordCurve("taylorGreenTime", timeScheme + ", Re 10, " + std::to_string(n) + "^2", {0.02, 0.01}, {e1, e2});
+    recordCurve("taylorGreenTime", timeScheme + ", " + series.label + ", " + std::to_string(n) + "^2",
+                {series.deltaT[0], series.deltaT[1]}, {e1, e2});
     return order;
 }
 

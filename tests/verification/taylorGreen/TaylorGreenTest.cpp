@@ -40,6 +40,26 @@ TEST(TaylorGreen, CrankNicolsonIsSecondOrderInTime) {
     EXPECT_GE(order, 1.8);
 }
 
+// Re = 100 on 32^2, where the projection's dt h^2 term dominated the
+// fixed-grid differences (order 0.96) until the old flux was carried.
+TemporalSeries slowVortex(bool ddtCorrection) {
+    return {0.01, 0.5, {0.02, 0.01, 0.005}, {std::string("schemes.ddtCorrection=") + (ddtCorrection ? "true" : "false")},
+            ddtCorrection ? "Re 100" : "Re 100, no ddtCorrection"};
+}
+
+TEST(TaylorGreen, CrankNicolsonIsSecondOrderInTimeAtRe100) {
+    const double order = temporalOrder("CrankNicolson", 32, slowVortex(true));
+    recordMeasure("observed order in time, Re 100, 32^2", order, ">=", 1.8, "second order (self-convergence)");
+    EXPECT_GE(order, 1.8);
+}
+
+TEST(TaylorGreen, WithoutTheDdtCorrectionTheOrderAtRe100IsAboutOne) {
+    const double order = temporalOrder("CrankNicolson", 32, slowVortex(false));
+    recordMeasure("observed order in time, Re 100, 32^2, no ddtCorrection", order, "<", 1.3,
+                  "the dt h^2 term of the projection's flux dominates");
+    EXPECT_LT(order, 1.3);
+}
+
 TEST(TaylorGreen, EulerIsFirstOrderInTime) {
     const double order = temporalOrder("Euler", 64);
     recordMeasure("observed order in time, 64^2", order, ">", 0.85, "first order (self-convergence), from below");
