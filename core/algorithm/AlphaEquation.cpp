@@ -9,6 +9,7 @@
 #include "mesh/PolyMesh.hpp"
 #include "parallel/MeshReduce.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -40,19 +41,32 @@ ParamSpec AlphaEquation::parameters(int weightUpdates) {
         .optional("maxIterations", ParamType::integer, 50, "", "implicit iterations per step at most")
         .optional("sweeps", ParamType::integer, 2, "", "symmetric Gauss-Seidel sweeps per iteration")
         .optional("weightUpdates", ParamType::integer, weightUpdates, "",
-                  "iterations that re-evaluate the scheme's weights; later ones keep them fixed");
+                  "iterations that re-evaluate the scheme's weights; later ones keep them fixed")
+        .optional("boundTolerance", ParamType::number, 1e-6, "",
+                  "and in no cell may the residual left take alpha out of [0, 1] by more than this")
+        .optional("andersonHistory", ParamType::integer, 3, "",
+                  "earlier corrections Anderson-mixed into each one (0: the plain iteration)")
+        .choice("initialGuess", {"explicitStep", "oldTime"}, "explicitStep",
+                "first iterate: the explicit step with the old weights, or alpha^n");
     return s;
 }
 
 AlphaEquation::AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<fvm::FaceInterpolation> scheme,
                              double theta, const Dict& settings)
-    : alpha_(alpha), mesh_(alpha.mesh()), scheme_(std::move(scheme)), theta_(theta), halo_(alpha.mesh()) {
+    : alpha_(alpha), mesh_(alpha.mesh()), scheme_(std::move(scheme)), theta_(theta), halo_(alpha.mesh()),
+      mixing_(settings.get<int>("andersonHistory"), alpha.mesh().nOwnedCells(), alpha.mesh().communicator()) {
     tolerance_ = settings.get<double>("tolerance");
+    boundTolerance_ = settings.get<double>("boundTolerance");
     maxIterations_ = settings.get<int>("maxIterations");
     sweeps_ = settings.get<int>("sweeps");
     weightUpdates_ = settings.get<int>("weightUpdates");
     if (weightUpdates_ < 1) settings.fail("expected at least 1 weight update", "weightUpdates");
     if (maxIterations_ < 1) settings.fail("expected at least 1 iteration", "maxIterations");
+    const int history = settings.get<int>("andersonHistory");
+    if (history < 0 || history > linear::AndersonMixing::maxDepth)
+        settings.fail("expected 0 to " + std::to_string(linear::AndersonMixing::maxDepth) + " earlier corrections",
+                      "andersonHistory");
+    explicitGuess_ = settings.get<std::string>("initialGuess") == "explicitStep";
 
     const Index nF = mesh_.nFaces(), nB = nF - mesh_.nInternalFaces(), nC = mesh_.nCells();
     for (auto* v : {&alphaOld_, &divOld_, &divNew_, &residualCells_, &delta_, &alphaIter_, &div_}) v->assign(nC, 0.0);
@@ -111,20 +125,49 @@ void AlphaEquation::beginStep(std::span<const double> fluxOld, double deltaT) {
     updateSeconds_ += seconds(t0, Clock::now());
 }
 
+void AlphaEquation::initialIterate(double deltaT) {
+    alphaIter_ = alphaOld_;
+    // Crank-Nicolson's explicit half is already summed: its step is a better
+    // start than alpha^n by the change of the flux divergence over the step.
+    // (Euler has no explicit half; it starts from alpha^n.)
+    if (!explicitGuess_ || theta_ >= 1.0) return;
+    const auto& V = mesh_.geometry().V;
+    parallel::forEach(mesh_.nCells(), [&](Index c) { alphaIter_[c] = alphaOld_[c] - deltaT / V[c] * divOld_[c]; });
+    halo_.update(alphaIter_);  // the outer ghost layer's face sums are not its owner's
+}
+
+double AlphaEquation::unresolvedExcursion(double deltaT) const {
+    // The step ends at alphaIter + residual dt / V (the flux form): where that
+    // leaves [0, 1], the part of the excursion the residual accounts for is
+    // what more iterations can remove. The global sum alone lets a few
+    // interface cells keep it; an excursion of the converged scheme itself
+    // (Gamma with Crank-Nicolson) has no residual and does not count.
+    const auto& V = mesh_.geometry().V;
+    return parallel::maxOverCells(mesh_, [&](Index c) {
+        const double change = residualCells_[c] * deltaT / V[c];
+        const double next = alphaIter_[c] + change;
+        return std::min(std::abs(change), std::max({0.0, -next, next - 1.0}));
+    });
+}
+
 void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
     const auto& V = mesh_.geometry().V;
     const Index nC = mesh_.nCells(), nF = mesh_.nFaces();
     boundaryInflow(inflow_);
     iterations_ = 0;
     residual_ = 0;
-    alphaIter_ = alphaOld_;
+    bool converged = theta_ == 0.0;
     if (theta_ > 0.0) {
+        initialIterate(deltaT);
+        mixing_.restart();
         const double scale = parallel::sumOverCells(mesh_, [&](Index c) { return V[c] / deltaT; });
         for (int k = 0;; ++k) {
             // The first iterations follow the weights; then they are frozen, so the
             // last iterations converge on a linear problem (the NVD switches
             // would otherwise keep the residual from falling).
             if (k < weightUpdates_) faceWeights(alphaIter_, fluxNew, inflow_, deltaT);
+            // Frozen weights are another fixed-point map: mix no history across the switch.
+            if (k == weightUpdates_) mixing_.restart();
             const auto t1 = Clock::now();
             fvm::convectiveDivergence(mesh_, fluxNew, alphaIter_, beta_, inflow_, divNew_);
             parallel::forEach(nC, [&](Index c) {
@@ -133,7 +176,8 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
             });
             residual_ = parallel::sumOverCells(mesh_, [&](Index c) { return std::abs(residualCells_[c]); }) / scale;
             if (k == 0) stats_.initialResidual = residual_;
-            if (residual_ < tolerance_ || k == maxIterations_) {
+            converged = residual_ < tolerance_ && unresolvedExcursion(deltaT) < boundTolerance_;
+            if (converged || k == maxIterations_) {
                 updateSeconds_ += seconds(t1, Clock::now());
                 break;
             }
@@ -141,8 +185,8 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
             jacobian_.build(mesh_, fluxNew, beta_, deltaT, theta_);
             std::fill(delta_.begin(), delta_.end(), 0.0);
             jacobian_.sweep(residualCells_, delta_, sweeps_);
-            parallel::forEach(nC, [&](Index c) { alphaIter_[c] += delta_[c]; });
-            halo_.update(alphaIter_);  // the sweep relaxed the owned cells only
+            mixing_.next(alphaIter_, delta_);
+            halo_.update(alphaIter_);  // the sweep and the mixing wrote the owned cells only
             ++iterations_;
             updateSeconds_ += seconds(t1, Clock::now());
         }
@@ -150,7 +194,7 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
 
     stats_.iterations = iterations_;
     stats_.finalResidual = residual_;
-    stats_.converged = theta_ == 0.0 || residual_ < tolerance_;
+    stats_.converged = converged;
     // The update in flux form with the face flux of alpha: conservative
     // whatever the iterations reached.
     const auto t2 = Clock::now();

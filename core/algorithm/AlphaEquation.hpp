@@ -7,16 +7,22 @@
 //     V (alpha' - alpha) / dt + theta D(alpha', F') + (1 - theta) D(alpha, F) = 0.
 // The implicit part is iterated: each iteration re-evaluates the scheme's
 // weights and corrects alpha with the frozen-weight Jacobian (symmetric
-// Gauss-Seidel sweeps). The step ends in flux form with the face flux of
+// Gauss-Seidel sweeps). The corrections are Anderson-mixed (AndersonMixing.hpp)
+// and the first iterate is the explicit step with the old weights, which the
+// Crank-Nicolson step costs nothing more; plainly iterated from alpha^n, the
+// weights' switches leave the iteration linear (7-25 iterations a step at
+// 1e-6 on the oblique step). The step ends in flux form with the face flux of
 // alpha, theta F' alpha_f' + (1 - theta) F alpha_f, which is the equation's
 // output besides alpha: a two-phase momentum equation builds its mass flux
 // from it, so alpha is conserved to round-off however far the iterations went.
-//   "solvers": {"alpha": {"tolerance": 1e-6, "maxIterations": 50, "sweeps": 2}}
+//   "solvers": {"alpha": {"tolerance": 1e-6, "boundTolerance": 1e-6, "maxIterations": 50, "sweeps": 2,
+//                         "andersonHistory": 3, "initialGuess": "explicitStep"}}
 #include "Export.hpp"
 #include "dictionary/ParamSpec.hpp"
 #include "fields/CellField.hpp"
 #include "fvm/ConvectionKernels.hpp"
 #include "fvm/FaceInterpolation.hpp"
+#include "linear/AndersonMixing.hpp"
 #include "linear/LinearSolver.hpp"
 #include "parallel/HaloExchange.hpp"
 
@@ -65,12 +71,17 @@ private:
     void faceWeights(std::span<const double> phi, std::span<const double> flux, std::span<const double> inflow,
                      double deltaT);
     void boundaryInflow(std::span<double> inflow) const;
+    /// The first iterate of the implicit part: alpha^n, or the explicit step with the old weights.
+    void initialIterate(double deltaT);
+    /// The largest amount by which the residual left takes a cell's alpha out of [0, 1].
+    double unresolvedExcursion(double deltaT) const;
 
     fields::CellField<double>& alpha_;
     const mesh::PolyMesh& mesh_;
     std::unique_ptr<fvm::FaceInterpolation> scheme_;
-    double theta_, tolerance_;
+    double theta_, tolerance_, boundTolerance_;
     int maxIterations_, sweeps_, weightUpdates_;
+    bool explicitGuess_;
 
     // Work arrays, sized once.
     std::vector<double> alphaOld_, faceFluxOld_, divOld_, divNew_, residualCells_, delta_, alphaIter_, beta_;
@@ -78,6 +89,7 @@ private:
     std::vector<Vec3> grad_;
     fvm::ConvectionOperator jacobian_;
     parallel::HaloExchange halo_;
+    linear::AndersonMixing mixing_;
     int iterations_ = 0;
     double residual_ = 0;
     linear::SolveStats stats_{};

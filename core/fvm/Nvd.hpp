@@ -15,6 +15,7 @@
 #include <cmath>
 #include <span>
 #include <stdexcept>
+#include <utility>
 
 namespace numels::fvm::nvd {
 
@@ -112,11 +113,9 @@ inline void checkSizes(const InterpolationInput& in, std::span<const double> bet
         throw std::invalid_argument("face interpolation: beta, flux, phi or grad does not match the mesh sizes");
 }
 
-/// The loop every NVD scheme shares: for each internal face find donor and
-/// acceptor by the flux sign and set beta[f] = rule(DonorFace). `rule` is
-/// inlined (a lambda or function object), so there is no virtual call per face.
-template <class FaceRule>
-inline void forEachDonorFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
+namespace detail {
+template <bool skipUniform, class FaceRule>
+inline void donorFaceLoop(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
     checkSizes(in, beta, true);
     const mesh::MeshGeometry& g = in.mesh.geometry();
     const auto& own = in.mesh.owner();
@@ -127,6 +126,12 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
         const bool ownerIsDonor = flux >= 0.0;
         const Index c = ownerIsDonor ? own[f] : nei[f];
         const Index a = ownerIsDonor ? nei[f] : own[f];
+        if constexpr (skipUniform) {
+            if (in.phi[c] == in.phi[a]) {
+                beta[f] = 0.0;
+                return;
+            }
+        }
         const DonorFace face{in.phi[c],
                              in.phi[a],
                              in.grad[c],
@@ -137,6 +142,24 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
                              in.deltaT};
         beta[f] = rule(face);
     });
+}
+}  // namespace detail
+
+/// The loop every NVD scheme shares: for each internal face find donor and
+/// acceptor by the flux sign and set beta[f] = rule(DonorFace). `rule` is
+/// inlined (a lambda or function object), so there is no virtual call per face.
+template <class FaceRule>
+inline void forEachDonorFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
+    detail::donorFaceLoop<false>(in, beta, std::forward<FaceRule>(rule));
+}
+
+/// forEachDonorFace for a rule that gives the upwind weight 0 wherever donor
+/// and acceptor hold the same value (the VoF schemes: phiTilde_C is 0 or 1
+/// there). Such faces, nearly all of a volume fraction's, then skip the
+/// gradient and geometry loads; the weights are the same.
+template <class FaceRule>
+inline void forEachInterfaceFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
+    detail::donorFaceLoop<true>(in, beta, std::forward<FaceRule>(rule));
 }
 
 }  // namespace numels::fvm::nvd

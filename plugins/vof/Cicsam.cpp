@@ -32,7 +32,7 @@ double Cicsam::faceTilde(double tildeC, double courant, double cosTheta, double 
 
 void Cicsam::weights(const fvm::InterpolationInput& in, std::span<double> beta) const {
     const double kGamma = kGamma_;
-    fvm::nvd::forEachDonorFace(in, beta, [kGamma](const fvm::nvd::DonorFace& face) {
+    fvm::nvd::forEachInterfaceFace(in, beta, [kGamma](const fvm::nvd::DonorFace& face) {
         const double tildeC = face.tilde();
         if (tildeC <= 0.0 || tildeC >= 1.0) return 0.0;
         return fvm::nvd::weightFromTilde(faceTilde(tildeC, face.courant(), face.cosTheta(), kGamma), tildeC);

@@ -36,7 +36,7 @@ double Hric::faceTilde(double tildeC, double courant, double cosTheta) const {
 }
 
 void Hric::weights(const fvm::InterpolationInput& in, std::span<double> beta) const {
-    fvm::nvd::forEachDonorFace(in, beta, [this](const fvm::nvd::DonorFace& face) {
+    fvm::nvd::forEachInterfaceFace(in, beta, [this](const fvm::nvd::DonorFace& face) {
         const double tildeC = face.tilde();
         if (tildeC <= 0.0 || tildeC >= 1.0) return 0.0;
         return fvm::nvd::weightFromTilde(faceTilde(tildeC, face.courant(), face.cosTheta()), tildeC);

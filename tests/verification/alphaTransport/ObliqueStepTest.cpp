@@ -1,12 +1,14 @@
 // cases/obliqueStep: a step carried at 45 degrees to the grid; against the
 // exact steady step, the L1 error sum |alpha - exact| V / sum V orders
-// upwind > Gamma > CICSAM (the compressive scheme keeps the step sharpest).
+// upwind > Gamma > CICSAM (the compressive scheme keeps the step sharpest);
+// CICSAM's implicit iterations stay few a step and alpha within [0, 1].
 #include "CaseRunner.hpp"
 #include "ObliqueStepExact.hpp"
 #include "Record.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace numels::verification {
@@ -37,6 +39,45 @@ TEST(ObliqueStep, ErrorOrdersUpwindAboveGammaAboveCicsam) {
     EXPECT_GT(upwind, gamma);
     recordMeasure("L1 error of Gamma, 64^2", gamma, ">", cicsam, "L1 error of CICSAM");
     EXPECT_GT(gamma, cicsam);
+}
+
+// The case as it is on 128^2 (CICSAM, Crank-Nicolson, Co = 0.5, iterations
+// to 1e-6). The plain iteration from alpha^n took 4.6 a step on the mean and
+// up to 50; mixed from the explicit step it takes at most 4 on the mean, 5
+// where the front enters a new column of cells (measured 1.9 and 5). alpha
+// keeps within 1e-6 of [0, 1] in every step but the few where the front
+// first crosses the grid (the plain iteration reached -1.9e-6 there,
+// measured now -2.4e-6, 1 + 6e-7), and at the end within the table's
+// -4e-11, 1 + 2.2e-9 (cases/obliqueStep/README.md).
+TEST(ObliqueStep, CicsamIteratesAtMostFourTimesAStepOnTheMeanAndStaysBounded) {
+    AlphaRun r("obliqueStep", {"mesh.blocks.0.cells=[128,128,1]"});
+    long steps = 0, iterations = 0;
+    int most = 0;
+    double lowest = 1e300, highest = -1e300;
+    while (r.loop->step()) {
+        ++steps;
+        iterations += r.solver->lastIterations();
+        most = std::max(most, r.solver->lastIterations());
+        const auto a = r.solver->alpha().values();
+        lowest = std::min(lowest, *std::min_element(a.begin(), a.end()));
+        highest = std::max(highest, *std::max_element(a.begin(), a.end()));
+    }
+    ASSERT_GT(steps, 0);
+    const double mean = static_cast<double>(iterations) / static_cast<double>(steps);
+    recordMeasure("mean alpha iterations a step, 128^2", mean, "<=", 4, "the issue's target");
+    EXPECT_LE(mean, 4.0);
+    recordMeasure("most alpha iterations in a step, 128^2", most, "<=", 5, "the front entering a new column of cells");
+    EXPECT_LE(most, 5);
+    recordMeasure("smallest alpha in any step, 128^2", lowest, ">=", -5e-6, "the plain iteration's -1.9e-6, with margin");
+    EXPECT_GE(lowest, -5e-6);
+    recordMeasure("largest alpha - 1 in any step, 128^2", highest - 1.0, "<=", 2e-6, "twice the bound tolerance");
+    EXPECT_LE(highest - 1.0, 2e-6);
+    const auto a = r.solver->alpha().values();
+    const double endLowest = *std::min_element(a.begin(), a.end()), endHighest = *std::max_element(a.begin(), a.end());
+    recordMeasure("smallest alpha at the end, 128^2", endLowest, ">=", -1e-10, "the table's -4e-11, with margin");
+    EXPECT_GE(endLowest, -1e-10);
+    recordMeasure("largest alpha - 1 at the end, 128^2", endHighest - 1.0, "<=", 1e-8, "the table's 2.2e-9, with margin");
+    EXPECT_LE(endHighest - 1.0, 1e-8);
 }
 
 }  // namespace
