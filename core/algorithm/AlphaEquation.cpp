@@ -42,8 +42,8 @@ ParamSpec AlphaEquation::parameters(int weightUpdates) {
         .optional("sweeps", ParamType::integer, 2, "", "symmetric Gauss-Seidel sweeps per iteration")
         .optional("weightUpdates", ParamType::integer, weightUpdates, "",
                   "iterations that re-evaluate the scheme's weights; later ones keep them fixed")
-        .optional("boundTolerance", ParamType::number, 1e-6, "",
-                  "and in no cell may the residual left take alpha out of [0, 1] by more than this")
+        .optional("boundTolerance", ParamType::number, 3e-7, "",
+                  "and no cell's alpha out of [0, 1] by more than this where the iterations still move it")
         .optional("andersonHistory", ParamType::integer, 3, "",
                   "earlier corrections Anderson-mixed into each one (0: the plain iteration)")
         .choice("initialGuess", {"explicitStep", "oldTime"}, "explicitStep",
@@ -69,7 +69,8 @@ AlphaEquation::AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<f
     explicitGuess_ = settings.get<std::string>("initialGuess") == "explicitStep";
 
     const Index nF = mesh_.nFaces(), nB = nF - mesh_.nInternalFaces(), nC = mesh_.nCells();
-    for (auto* v : {&alphaOld_, &divOld_, &divNew_, &residualCells_, &delta_, &alphaIter_, &div_}) v->assign(nC, 0.0);
+    for (auto* v : {&alphaOld_, &divOld_, &divNew_, &residualCells_, &delta_, &alphaIter_, &lastStep_, &div_})
+        v->assign(nC, 0.0);
     for (auto* v : {&faceFluxOld_, &alphaFlux_}) v->assign(nF, 0.0);
     for (auto* v : {&inflowOld_, &inflow_, &boundary_}) v->assign(nB, 0.0);
     beta_.assign(mesh_.nInternalFaces(), 0.0);
@@ -127,26 +128,31 @@ void AlphaEquation::beginStep(std::span<const double> fluxOld, double deltaT) {
 
 void AlphaEquation::initialIterate(double deltaT) {
     alphaIter_ = alphaOld_;
+    std::fill(lastStep_.begin(), lastStep_.end(), 0.0);
     // Crank-Nicolson's explicit half is already summed: its step is a better
     // start than alpha^n by the change of the flux divergence over the step.
     // (Euler has no explicit half; it starts from alpha^n.)
     if (!explicitGuess_ || theta_ >= 1.0) return;
     const auto& V = mesh_.geometry().V;
-    parallel::forEach(mesh_.nCells(), [&](Index c) { alphaIter_[c] = alphaOld_[c] - deltaT / V[c] * divOld_[c]; });
+    parallel::forEach(mesh_.nCells(), [&](Index c) {
+        lastStep_[c] = -deltaT / V[c] * divOld_[c];
+        alphaIter_[c] = alphaOld_[c] + lastStep_[c];
+    });
     halo_.update(alphaIter_);  // the outer ghost layer's face sums are not its owner's
 }
 
 double AlphaEquation::unresolvedExcursion(double deltaT) const {
     // The step ends at alphaIter + residual dt / V (the flux form): where that
-    // leaves [0, 1], the part of the excursion the residual accounts for is
-    // what more iterations can remove. The global sum alone lets a few
-    // interface cells keep it; an excursion of the converged scheme itself
-    // (Gamma with Crank-Nicolson) has no residual and does not count.
+    // leaves [0, 1], the part of the excursion that the residual and the last
+    // iteration still move is what more iterations can remove. The global sum
+    // alone lets a few interface cells keep it (the mixing can step past the
+    // bounds there); an excursion of the converged scheme itself (Gamma with
+    // Crank-Nicolson) stands still and does not count.
     const auto& V = mesh_.geometry().V;
     return parallel::maxOverCells(mesh_, [&](Index c) {
         const double change = residualCells_[c] * deltaT / V[c];
         const double next = alphaIter_[c] + change;
-        return std::min(std::abs(change), std::max({0.0, -next, next - 1.0}));
+        return std::min(std::abs(change) + std::abs(lastStep_[c]), std::max({0.0, -next, next - 1.0}));
     });
 }
 
@@ -185,7 +191,10 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
             jacobian_.build(mesh_, fluxNew, beta_, deltaT, theta_);
             std::fill(delta_.begin(), delta_.end(), 0.0);
             jacobian_.sweep(residualCells_, delta_, sweeps_);
+            const Index nOwned = mesh_.nOwnedCells();
+            std::copy(alphaIter_.begin(), alphaIter_.begin() + nOwned, lastStep_.begin());
             mixing_.next(alphaIter_, delta_);
+            parallel::forEach(nOwned, [&](Index c) { lastStep_[c] = alphaIter_[c] - lastStep_[c]; });
             halo_.update(alphaIter_);  // the sweep and the mixing wrote the owned cells only
             ++iterations_;
             updateSeconds_ += seconds(t1, Clock::now());

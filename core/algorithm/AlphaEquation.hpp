@@ -15,7 +15,7 @@
 // alpha, theta F' alpha_f' + (1 - theta) F alpha_f, which is the equation's
 // output besides alpha: a two-phase momentum equation builds its mass flux
 // from it, so alpha is conserved to round-off however far the iterations went.
-//   "solvers": {"alpha": {"tolerance": 1e-6, "boundTolerance": 1e-6, "maxIterations": 50, "sweeps": 2,
+//   "solvers": {"alpha": {"tolerance": 1e-6, "boundTolerance": 3e-7, "maxIterations": 50, "sweeps": 2,
 //                         "andersonHistory": 3, "initialGuess": "explicitStep"}}
 #include "Export.hpp"
 #include "dictionary/ParamSpec.hpp"
@@ -73,7 +73,8 @@ private:
     void boundaryInflow(std::span<double> inflow) const;
     /// The first iterate of the implicit part: alpha^n, or the explicit step with the old weights.
     void initialIterate(double deltaT);
-    /// The largest amount by which the residual left takes a cell's alpha out of [0, 1].
+    /// The largest amount by which the residual left and the last iteration's
+    /// move take a cell's alpha out of [0, 1].
     double unresolvedExcursion(double deltaT) const;
 
     fields::CellField<double>& alpha_;
@@ -85,6 +86,7 @@ private:
 
     // Work arrays, sized once.
     std::vector<double> alphaOld_, faceFluxOld_, divOld_, divNew_, residualCells_, delta_, alphaIter_, beta_;
+    std::vector<double> lastStep_;  ///< how far the last iteration moved each cell's alpha
     std::vector<double> inflowOld_, inflow_, boundary_, alphaFlux_, div_;
     std::vector<Vec3> grad_;
     fvm::ConvectionOperator jacobian_;

@@ -43,12 +43,13 @@ TEST(ObliqueStep, ErrorOrdersUpwindAboveGammaAboveCicsam) {
 
 // The case as it is on 128^2 (CICSAM, Crank-Nicolson, Co = 0.5, iterations
 // to 1e-6). The plain iteration from alpha^n took 4.6 a step on the mean and
-// up to 50; mixed from the explicit step it takes at most 4 on the mean, 5
-// where the front enters a new column of cells (measured 1.9 and 5). alpha
-// keeps within 1e-6 of [0, 1] in every step but the few where the front
-// first crosses the grid (the plain iteration reached -1.9e-6 there,
-// measured now -2.4e-6, 1 + 6e-7), and at the end within the table's
-// -4e-11, 1 + 2.2e-9 (cases/obliqueStep/README.md).
+// up to 50, and let alpha reach -1.9e-6 in the first steps; mixed from the
+// explicit step, and stopped only when no cell the iterations still move is
+// out of [0, 1] by more than 3e-7, it takes at most 4 on the mean and 6 in a
+// step (measured 2.2 and 6: the most where the front enters a new column of
+// cells), alpha stays within 1e-6 of [0, 1] in every step (measured -6.7e-7,
+// 1 + 3.0e-7) and at the end within the table's -4e-11, 1 + 2.2e-9
+// (cases/obliqueStep/README.md).
 TEST(ObliqueStep, CicsamIteratesAtMostFourTimesAStepOnTheMeanAndStaysBounded) {
     AlphaRun r("obliqueStep", {"mesh.blocks.0.cells=[128,128,1]"});
     long steps = 0, iterations = 0;
@@ -66,12 +67,12 @@ TEST(ObliqueStep, CicsamIteratesAtMostFourTimesAStepOnTheMeanAndStaysBounded) {
     const double mean = static_cast<double>(iterations) / static_cast<double>(steps);
     recordMeasure("mean alpha iterations a step, 128^2", mean, "<=", 4, "the issue's target");
     EXPECT_LE(mean, 4.0);
-    recordMeasure("most alpha iterations in a step, 128^2", most, "<=", 5, "the front entering a new column of cells");
-    EXPECT_LE(most, 5);
-    recordMeasure("smallest alpha in any step, 128^2", lowest, ">=", -5e-6, "the plain iteration's -1.9e-6, with margin");
-    EXPECT_GE(lowest, -5e-6);
-    recordMeasure("largest alpha - 1 in any step, 128^2", highest - 1.0, "<=", 2e-6, "twice the bound tolerance");
-    EXPECT_LE(highest - 1.0, 2e-6);
+    recordMeasure("most alpha iterations in a step, 128^2", most, "<=", 6, "the front entering a new column of cells");
+    EXPECT_LE(most, 6);
+    recordMeasure("smallest alpha in any step, 128^2", lowest, ">=", -1e-6, "the iterations' tolerance");
+    EXPECT_GE(lowest, -1e-6);
+    recordMeasure("largest alpha - 1 in any step, 128^2", highest - 1.0, "<=", 1e-6, "the iterations' tolerance");
+    EXPECT_LE(highest - 1.0, 1e-6);
     const auto a = r.solver->alpha().values();
     const double endLowest = *std::min_element(a.begin(), a.end()), endHighest = *std::max_element(a.begin(), a.end());
     recordMeasure("smallest alpha at the end, 128^2", endLowest, ">=", -1e-10, "the table's -4e-11, with margin");
