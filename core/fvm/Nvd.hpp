@@ -113,6 +113,12 @@ inline void checkSizes(const InterpolationInput& in, std::span<const double> bet
         throw std::invalid_argument("face interpolation: beta, flux, phi or grad does not match the mesh sizes");
 }
 
+/// A jump between donor and acceptor a VoF scheme treats as none: upwinding
+/// it changes the face value by less than this. The values a compressive
+/// scheme leaves far from the interface (1e-30 and less) would otherwise make
+/// nearly every face an interface face, each with the full NVD arithmetic.
+inline constexpr double uniformJump = 1e-12;
+
 namespace detail {
 template <bool skipUniform, class FaceRule>
 inline void donorFaceLoop(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
@@ -127,7 +133,7 @@ inline void donorFaceLoop(const InterpolationInput& in, std::span<double> beta, 
         const Index c = ownerIsDonor ? own[f] : nei[f];
         const Index a = ownerIsDonor ? nei[f] : own[f];
         if constexpr (skipUniform) {
-            if (in.phi[c] == in.phi[a]) {
+            if (std::abs(in.phi[c] - in.phi[a]) <= uniformJump) {
                 beta[f] = 0.0;
                 return;
             }
@@ -153,10 +159,11 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
     detail::donorFaceLoop<false>(in, beta, std::forward<FaceRule>(rule));
 }
 
-/// forEachDonorFace for a rule that gives the upwind weight 0 wherever donor
-/// and acceptor hold the same value (the VoF schemes: phiTilde_C is 0 or 1
-/// there). Such faces, nearly all of a volume fraction's, then skip the
-/// gradient and geometry loads; the weights are the same.
+/// forEachDonorFace for a rule that may take the upwind weight 0 wherever
+/// donor and acceptor differ by at most uniformJump (the VoF schemes: with
+/// equal values phiTilde_C is 0 or 1 and the rule gives 0 anyway). Such
+/// faces, nearly all of a volume fraction's, skip the gradient, the geometry
+/// and the NVD arithmetic.
 template <class FaceRule>
 inline void forEachInterfaceFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
     detail::donorFaceLoop<true>(in, beta, std::forward<FaceRule>(rule));
