@@ -46,10 +46,10 @@ TEST(ObliqueStep, ErrorOrdersUpwindAboveGammaAboveCicsam) {
 // up to 50, and let alpha reach -1.9e-6 in the first steps; mixed from the
 // explicit step, and stopped only when no cell the iterations still move is
 // out of [0, 1] by more than 3e-7, it takes at most 4 on the mean and 6 in a
-// step (measured 2.2 and 6: the most where the front enters a new column of
-// cells), alpha stays within 1e-6 of [0, 1] in every step (measured -6.7e-7,
-// 1 + 3.0e-7) and at the end within the table's -4e-11, 1 + 2.2e-9
-// (cases/obliqueStep/README.md).
+// step (measured 2.0 and 6: the most where the front enters a new column of
+// cells), alpha stays within 1e-6 of [0, 1] in every step (measured -4.7e-7,
+// 1 + 3.0e-8) and at the end within the plain iteration's -4e-11,
+// 1 + 2.2e-9 (now -5e-15, 1 + 2e-14; cases/obliqueStep/README.md).
 TEST(ObliqueStep, CicsamIteratesAtMostFourTimesAStepOnTheMeanAndStaysBounded) {
     AlphaRun r("obliqueStep", {"mesh.blocks.0.cells=[128,128,1]"});
     long steps = 0, iterations = 0;
@@ -75,9 +75,9 @@ TEST(ObliqueStep, CicsamIteratesAtMostFourTimesAStepOnTheMeanAndStaysBounded) {
     EXPECT_LE(highest - 1.0, 1e-6);
     const auto a = r.solver->alpha().values();
     const double endLowest = *std::min_element(a.begin(), a.end()), endHighest = *std::max_element(a.begin(), a.end());
-    recordMeasure("smallest alpha at the end, 128^2", endLowest, ">=", -1e-10, "the table's -4e-11, with margin");
+    recordMeasure("smallest alpha at the end, 128^2", endLowest, ">=", -1e-10, "the plain iteration's -4e-11, with margin");
     EXPECT_GE(endLowest, -1e-10);
-    recordMeasure("largest alpha - 1 at the end, 128^2", endHighest - 1.0, "<=", 1e-8, "the table's 2.2e-9, with margin");
+    recordMeasure("largest alpha - 1 at the end, 128^2", endHighest - 1.0, "<=", 1e-8, "the plain iteration's 2.2e-9, with margin");
     EXPECT_LE(endHighest - 1.0, 1e-8);
 }
 
