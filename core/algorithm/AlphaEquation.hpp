@@ -8,10 +8,12 @@
 // The implicit part is iterated: each iteration re-evaluates the scheme's
 // weights and corrects alpha with the frozen-weight Jacobian (symmetric
 // Gauss-Seidel sweeps). The corrections are Anderson-mixed (AndersonMixing.hpp)
-// and the first iterate is the explicit step with the old weights, which the
-// Crank-Nicolson step costs nothing more; plainly iterated from alpha^n, the
-// weights' switches leave the iteration linear (7-25 iterations a step at
-// 1e-6 on the oblique step). The step ends in flux form with the face flux of
+// and the first iterate is Crank-Nicolson's explicit step (its half is summed
+// anyway). The iterations stop at a global residual below `tolerance` once no
+// cell they still move is out of [0, 1] by more than `boundTolerance`.
+// Plainly iterated from alpha^n, the weights' switches kept the convergence
+// linear: 4.6 iterations a step, up to 50, on the 128^2 oblique step, where
+// the mixed ones take 2.0, up to 6. The step ends in flux form with the face flux of
 // alpha, theta F' alpha_f' + (1 - theta) F alpha_f, which is the equation's
 // output besides alpha: a two-phase momentum equation builds its mass flux
 // from it, so alpha is conserved to round-off however far the iterations went.
