@@ -15,6 +15,7 @@
 #include <cmath>
 #include <span>
 #include <stdexcept>
+#include <utility>
 
 namespace numels::fvm::nvd {
 
@@ -112,11 +113,15 @@ inline void checkSizes(const InterpolationInput& in, std::span<const double> bet
         throw std::invalid_argument("face interpolation: beta, flux, phi or grad does not match the mesh sizes");
 }
 
-/// The loop every NVD scheme shares: for each internal face find donor and
-/// acceptor by the flux sign and set beta[f] = rule(DonorFace). `rule` is
-/// inlined (a lambda or function object), so there is no virtual call per face.
-template <class FaceRule>
-inline void forEachDonorFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
+/// A jump between donor and acceptor a VoF scheme treats as none: upwinding
+/// it changes the face value by less than this. The values a compressive
+/// scheme leaves far from the interface (1e-30 and less) would otherwise make
+/// nearly every face an interface face, each with the full NVD arithmetic.
+inline constexpr double uniformJump = 1e-12;
+
+namespace detail {
+template <bool skipUniform, class FaceRule>
+inline void donorFaceLoop(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
     checkSizes(in, beta, true);
     const mesh::MeshGeometry& g = in.mesh.geometry();
     const auto& own = in.mesh.owner();
@@ -127,6 +132,12 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
         const bool ownerIsDonor = flux >= 0.0;
         const Index c = ownerIsDonor ? own[f] : nei[f];
         const Index a = ownerIsDonor ? nei[f] : own[f];
+        if constexpr (skipUniform) {
+            if (std::abs(in.phi[c] - in.phi[a]) <= uniformJump) {
+                beta[f] = 0.0;
+                return;
+            }
+        }
         const DonorFace face{in.phi[c],
                              in.phi[a],
                              in.grad[c],
@@ -137,6 +148,25 @@ inline void forEachDonorFace(const InterpolationInput& in, std::span<double> bet
                              in.deltaT};
         beta[f] = rule(face);
     });
+}
+}  // namespace detail
+
+/// The loop every NVD scheme shares: for each internal face find donor and
+/// acceptor by the flux sign and set beta[f] = rule(DonorFace). `rule` is
+/// inlined (a lambda or function object), so there is no virtual call per face.
+template <class FaceRule>
+inline void forEachDonorFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
+    detail::donorFaceLoop<false>(in, beta, std::forward<FaceRule>(rule));
+}
+
+/// forEachDonorFace for a rule that may take the upwind weight 0 wherever
+/// donor and acceptor differ by at most uniformJump (the VoF schemes: with
+/// equal values phiTilde_C is 0 or 1 and the rule gives 0 anyway). Such
+/// faces, nearly all of a volume fraction's, skip the gradient, the geometry
+/// and the NVD arithmetic.
+template <class FaceRule>
+inline void forEachInterfaceFace(const InterpolationInput& in, std::span<double> beta, FaceRule&& rule) {
+    detail::donorFaceLoop<true>(in, beta, std::forward<FaceRule>(rule));
 }
 
 }  // namespace numels::fvm::nvd
