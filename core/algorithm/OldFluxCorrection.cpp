@@ -32,9 +32,9 @@ void OldFluxCorrection::carried(std::span<const double> implicitRate, double del
     const auto& w = mesh_.geometry().w;
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
+    const double bHalf = 1.0 - 0.5 / (1.0 - 0.5 * (1.0 - theta_));  // b at x = 1/2
     parallel::forEach(mesh_.nInternalFaces(), [&](Index f) {
         const double x = std::max(0.0, deltaT * (w[f] * rate_[own[f]] + (1.0 - w[f]) * rate_[nei[f]]));
-        const double bHalf = 1.0 - 0.5 / (1.0 - 0.5 * (1.0 - theta_));  // b at x = 1/2
         const double b = x <= 0.5 ? 1.0 - (1.0 - x) / (1.0 - (1.0 - theta_) * x) : x <= 1.0 ? 2.0 * bHalf * (1.0 - x) : 0.0;
         const double c = std::max(0.0, 1.0 - x * (1.0 - b));
         carried[f] = c * departure_[f] - b * projectionDeparture_[f];
