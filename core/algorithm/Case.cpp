@@ -34,6 +34,8 @@ ParamSpec Case::sections() {
         .optional("output", ParamType::object, "", "fields, function objects, progress")
         .optional("motion", ParamType::any, "",
                   "how the body-attached mesh moves: \"fixed\" (default) or {\"type\": \"prescribed\", ...} (twoPhase)")
+        .optional("bodies", ParamType::any, "",
+                  "the body the mesh is attached to: [{\"name\": ..., \"patches\": [...], \"motion\": ...}] (twoPhase)")
         .optional("decomposition", ParamType::any, "",
                   "how a distributed run splits the mesh: \"metis\" (default) or {\"type\": \"simple\", \"n\": [2, 1, 1]}");
     return s;
@@ -43,9 +45,6 @@ Case::Case(const std::filesystem::path& path, const std::vector<std::string>& ov
     : dir_(caseFolder(path)), dict_(Dict::readFile(caseFile(path))) {
     for (const auto& o : overrides) dict_.applyOverride(o);
     // `numels check` says every key was checked: a section nothing reads must not pass.
-    if (dict_.has("bodies"))
-        dict_.sub("bodies").fail("no solver mode reads \"bodies\" yet (rigid bodies come with the moving-grid "
-                                 "solver); remove the section");
     dict_.validated(sections(), "case.json");
     if (dict_.has("plugins"))
         for (const auto& lib : dict_.get<std::vector<std::string>>("plugins")) loader.load(lib, dir_);

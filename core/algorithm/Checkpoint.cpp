@@ -6,6 +6,7 @@
 #include "parallel/CollectiveError.hpp"
 #include "parallel/FieldGather.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <functional>
@@ -22,7 +23,9 @@ namespace {
 std::vector<std::vector<double>> gatheredArrays(const SavedState& state, const parallel::FieldGather& gather) {
     std::vector<std::vector<double>> out;
     for (const auto& a : state.arrays())
-        out.push_back(a.faceFlux ? gather.faces(a.values, true) : gather.cells(a.values, a.components));
+        out.push_back(a.replicated ? std::vector<double>(a.values.begin(), a.values.end())
+                      : a.faceFlux ? gather.faces(a.values, true)
+                                   : gather.cells(a.values, a.components));
     return out;
 }
 
@@ -118,7 +121,7 @@ CheckpointHeader readCheckpoint(const std::filesystem::path& dir, const std::str
             std::vector<std::pair<std::string, std::span<double>>> named;
             for (std::size_t i = 0; i < arrays.size(); ++i) {
                 const auto& a = arrays[i];
-                whole[i].resize(a.faceFlux ? nFaces : nCells * a.components);
+                whole[i].resize(a.replicated ? a.values.size() : a.faceFlux ? nFaces : nCells * a.components);
                 named.emplace_back(a.name, whole[i]);
             }
             header = readFile(dir, model, nCells, nFaces, [&](std::istream& in, const std::string& source) {
@@ -135,7 +138,11 @@ CheckpointHeader readCheckpoint(const std::filesystem::path& dir, const std::str
     header = {model, nCells, nFaces, j.at("time"), j.at("output")};
     for (std::size_t i = 0; i < arrays.size(); ++i) {
         const auto& a = arrays[i];
-        if (a.faceFlux) gather->scatterFaces(whole[i], a.values, true);
+        if (a.replicated) {
+            whole[i].resize(a.values.size());
+            comm.broadcast(std::as_writable_bytes(std::span<double>(whole[i])), 0);
+            std::copy(whole[i].begin(), whole[i].end(), a.values.begin());
+        } else if (a.faceFlux) gather->scatterFaces(whole[i], a.values, true);
         else gather->scatterCells(whole[i], a.values, a.components);
     }
     return header;

@@ -78,6 +78,7 @@ void MomentumPredictor::faceWeights(const fields::CellField<double>& component, 
 }
 
 void MomentumPredictor::beginStep(std::span<const double> flux, std::span<const double> nuFace, double deltaT) {
+    weightsKept_ = false;
     syncComponents();
     const Index nC = mesh_.nCells();
     for (int k = 0; k < 3; ++k) std::copy(component_[k]->values().begin(), component_[k]->values().end(), old_[k].begin());
@@ -113,8 +114,12 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
         }
         if (!source_.empty())
             for (Index c = 0; c < nC; ++c) eq_.source[c] += source_[c][k];
-        faceWeights(comp, flux, deltaT);
-        fvm::addConvection(mesh_, flux, beta_, comp, theta_, eq_);
+        auto& beta = keptBeta_[static_cast<std::size_t>(k)];
+        if (!(keepWeights_ && weightsKept_)) {
+            faceWeights(comp, flux, deltaT);
+            beta.assign(beta_.begin(), beta_.end());
+        }
+        fvm::addConvection(mesh_, flux, beta, comp, theta_, eq_);
         if (convectiveForm)
             for (Index c = 0; c < nC; ++c) eq_.diag[c] -= theta_ * netMass_[c];
         laplacian_.assemble(nuFace, comp, gradComponent_, eq_, theta_);
@@ -128,6 +133,7 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
         stats_ = solver_->solve(A_, eq_.source, x_);
         for (Index c = 0; c < nC; ++c) U_[c][k] = x_[c];
     }
+    weightsKept_ = true;
     U_.correctBoundary();
     syncComponents();
 }

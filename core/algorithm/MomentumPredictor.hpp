@@ -67,6 +67,12 @@ public:
     /// stress a constant viscosity does not see, from the latest U.
     void transposeViscousTerm(std::span<const double> muFace, std::span<Vec3> result);
 
+    /// Keep the convection scheme's face weights of the step's last predict
+    /// (true) or find them anew from the latest U (false, the default): a
+    /// coupling iteration that must converge cannot follow the switches of
+    /// a bounded scheme, which would keep its iterates apart.
+    void keepWeights(bool keep) { keepWeights_ = keep; }
+
     const std::vector<int>& directions() const { return directions_; }
     /// Sets the unsolved component of a 2-D case exactly to zero in U.
     void zeroUnsolved(fields::CellField<Vec3>& U) const;
@@ -95,6 +101,8 @@ private:
     fvm::LduSystem eq_;
     std::array<std::vector<double>, 3> old_, explicitOld_;
     std::vector<double> beta_, div_, work_, x_, inflow_;
+    std::array<std::vector<double>, 3> keptBeta_;  ///< per component, of the last predict
+    bool keepWeights_ = false, weightsKept_ = false;
     std::vector<Vec3> gradComponent_;
     std::array<std::vector<Vec3>, 3> gradAll_;
     std::vector<double> netMass_, implicitRate_;

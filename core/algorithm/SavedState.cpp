@@ -31,9 +31,13 @@ void SavedState::addFaceFlux(std::string name, std::span<double> values) {
     addEntry({std::move(name), values, {}, 1, true}, Kind::changesEveryStep);
 }
 
+void SavedState::addReplicated(std::string name, std::span<double> values) {
+    addEntry({std::move(name), values, {}, 1, false, true}, Kind::changesEveryStep);
+}
+
 std::vector<SavedState::Array> SavedState::arrays() const {
     std::vector<Array> out;
-    for (const auto& e : entries_) out.push_back({e.name, e.values, e.components, e.faceFlux});
+    for (const auto& e : entries_) out.push_back({e.name, e.values, e.components, e.faceFlux, e.replicated});
     return out;
 }
 

@@ -28,6 +28,9 @@ public:
     /// An oriented value per face (a flux): a distributed checkpoint turns its
     /// sign where a rank's face points against the whole mesh's.
     void addFaceFlux(std::string name, std::span<double> values);
+    /// Values that are the same on every rank (a body's state): a distributed
+    /// checkpoint writes rank 0's and gives every rank the values it read.
+    void addReplicated(std::string name, std::span<double> values);
 
     /// Copies every array aside.
     void capture();
@@ -49,6 +52,7 @@ public:
         std::span<double> values;
         int components;
         bool faceFlux;
+        bool replicated;
     };
     std::vector<Array> arrays() const;
 
@@ -65,6 +69,7 @@ private:
         std::vector<double> copy;  ///< empty for a fixed array
         int components = 1;
         bool faceFlux = false;
+        bool replicated = false;
     };
     void addEntry(Entry entry, Kind kind);
     std::vector<Entry> entries_;

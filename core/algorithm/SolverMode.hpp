@@ -91,6 +91,14 @@ public:
     virtual std::string historyName() const = 0;
     virtual std::vector<std::string> historyColumns() const = 0;
     virtual std::vector<double> historyRow() const = 0;
+    /// Histories besides the mode's own, each output/history/<name>.csv (a
+    /// body's), and their rows after the last step, in the same order.
+    struct History {
+        std::string name;
+        std::vector<std::string> columns;
+    };
+    virtual std::vector<History> otherHistories() const { return {}; }
+    virtual std::vector<std::vector<double>> otherHistoryRows() const { return {}; }
     /// The mode's part of the progress line ("U 3 it (1e-9)  p 12 it ...").
     virtual std::string progress() const = 0;
     /// A line for the log at the start of a run.

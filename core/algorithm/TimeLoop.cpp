@@ -1,6 +1,7 @@
 #include "algorithm/TimeLoop.hpp"
 
 #include "InputError.hpp"
+#include "algorithm/BodyCoupling.hpp"
 #include "algorithm/Checkpoint.hpp"
 #include "algorithm/StopRequest.hpp"
 #include "linear/LinearSolver.hpp"
@@ -42,7 +43,7 @@ TimeLoop::TimeLoop(const Case& c, const mesh::PolyMesh& mesh, std::filesystem::p
 void TimeLoop::checkBeforeMesh(const Case& c) {
     const time::TimeControl time(c.section("time"));
     c.section("output").validated(RunOutput::parameters({}), "output");
-    motion::makeMeshMotion(c.dict());  // its keys and DoF
+    makeCaseMotion(c.dict(), Vec3::Zero());  // its keys and DoF, a body's too
     const Dict physics = c.section("physics");
     if (physics.has("model"))
         registry::Registry<SolverMode>::instance().entry(physics.get<std::string>("model"), physics.sub("model"));
@@ -167,6 +168,14 @@ void TimeLoop::afterStep() {
     if (outer_.maxPasses() > 1) row.push_back(outer_.passes());
     for (double v : mode_->historyRow()) row.push_back(v);
     if (history_) history_->row(row);
+    if (!otherHistories_.empty()) {
+        const auto rows = mode_->otherHistoryRows();
+        for (std::size_t i = 0; i < otherHistories_.size(); ++i) {
+            std::vector<double> r{time_.time()};
+            r.insert(r.end(), rows[i].begin(), rows[i].end());
+            otherHistories_[i]->row(r);
+        }
+    }
     const bool last = !time_.running() || mode_->steady();
     output_.progress(log_, progressLine(), last);
     const bool writeNow = time_.writeTime() || mode_->steady();
@@ -189,6 +198,13 @@ void TimeLoop::run(const std::vector<std::string>& header) {
     if (output_.writes())
         history_ = std::make_unique<io::CsvHistory>(output_.dir() / "history" / (mode_->historyName() + ".csv"),
                                                     columns, resumeAfter);
+    if (output_.writes())
+        for (const auto& h : mode_->otherHistories()) {
+            std::vector<std::string> c{"t [s]"};
+            c.insert(c.end(), h.columns.begin(), h.columns.end());
+            otherHistories_.push_back(
+                std::make_unique<io::CsvHistory>(output_.dir() / "history" / (h.name + ".csv"), c, resumeAfter));
+        }
     log_.info(mode_->summary());
     startTime_ = time_.time();
     startWall_ = output_.wallSeconds();

@@ -86,6 +86,7 @@ private:
     std::filesystem::path checkpointDir_;
     bool restart_;
     std::unique_ptr<io::CsvHistory> history_;
+    std::vector<std::unique_ptr<io::CsvHistory>> otherHistories_;  ///< the mode's others (bodies)
     double courant_ = 0, startTime_ = 0, startWall_ = 0, outputSeconds_ = 0, stepSeconds_ = 0;
     long steps_ = 0, unconverged_ = 0, shortenedSteps_ = 0;
     bool gravityWarned_ = false;

@@ -1,5 +1,6 @@
 #include "algorithm/TwoPhaseFlow.hpp"
 
+#include "algorithm/BodyCoupling.hpp"
 #include "algorithm/Case.hpp"
 #include "algorithm/SavedState.hpp"
 #include "fields/BoundaryBuilder.hpp"
@@ -95,7 +96,8 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     if (!gravity_.g.allFinite() || gravity_.g.norm() == 0)
         physics.fail("expected a non-zero gravity vector of 3 numbers", "gravity");
     inertialGravity_ = gravity_;
-    motion_ = motion::makeMeshMotion(c.dict());
+    motion_ = makeCaseMotion(c.dict(), inertialGravity_.g);
+    if (c.dict().has("bodies")) body_ = std::make_unique<BodyCoupling>(c.dict(), mesh_, *motion_);
     placement_ = motion_->at(time_.time());
     moving_ = placement_.moving;
     context.store.setPlacement(&placement_);
@@ -240,6 +242,14 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     context.state.add("p_rgh", pRgh_.values());
     context.state.add("alpha", alpha_.values());
     context.state.addFaceFlux("phi", flux_);
+
+    if (body_) {
+        // The loads of the start: a free body's first step needs them.
+        flowView_ = std::make_unique<MeshFlowView>(mesh_, U_, rho_, placement_);
+        body_->measureLoads(p_, U_, mu_, placement_);
+        body_->accept(*flowView_, time_.time());
+        for (auto& [name, values] : motion_->stateArrays()) context.state.addReplicated(name, values);
+    }
 }
 
 void TwoPhaseFlow::updateProperties() {
@@ -285,13 +295,13 @@ void TwoPhaseFlow::updateStaticPressure() {
     }
 }
 
-void TwoPhaseFlow::updateMassFlux(double deltaT) {
+void TwoPhaseFlow::updateMassFlux(double deltaT, bool newFraction) {
     // alpha's face fraction from alpha^n and the current flux, as the
     // transport will take it: the water a face carries never exceeds what
     // its donor cell holds (the scheme's bound), so a light cell is never
     // asked to give more mass than it has.
     const auto& flux = convectingFlux();
-    alphaEquation_->faceFraction(flux, deltaT, alphaFace_);
+    if (newFraction) alphaEquation_->faceFraction(flux, deltaT, alphaFace_);
     const double rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
     parallel::forEach(mesh_.nFaces(), [&](Index f) { massFlux_[f] = (rho2 + (rho1 - rho2) * alphaFace_[f]) * flux[f]; });
 }
@@ -318,6 +328,7 @@ void TwoPhaseFlow::updateRelativeFlux() {
 }
 
 void TwoPhaseFlow::stateRestored(double t) {
+    motion_->stateRestored();
     placeMesh(t);
     updateRelativeFlux();
     alpha_.updateBoundary(t);
@@ -329,6 +340,7 @@ void TwoPhaseFlow::stateRestored(double t) {
     pRgh_.correctBoundary();
     momentum_->syncComponents();
     updateStaticPressure();
+    if (body_) body_->measureLoads(p_, U_, mu_, placement_);
 }
 
 double TwoPhaseFlow::courant(double deltaT) { return fvm::maxCourant(mesh_, convectingFlux(), deltaT, work_); }
@@ -348,20 +360,30 @@ void TwoPhaseFlow::beginStep(double t, double deltaT) {
     updateMassFlux(deltaT);
     momentum_->beginStep(massFlux_, muFace_, deltaT);
     alphaEquation_->beginStep(convectingFlux(), deltaT);
-    // The mesh at t + dt: its grid flux, gravity and gh, and so the face
-    // gravity; the velocities of t^n turned into its new axes.
-    if (moving_) {
-        const Mat3 before = placement_.state.rotation();
-        placeMesh(t + deltaT);
-        const Mat3 Q = placement_.state.rotation().transpose() * before;
-        momentum_->turnOldLevel(Q);
-        parallel::forEach(mesh_.nCells(), [&](Index c) { U_[c] = Q * U_[c]; });
-        updateRelativeFlux();
-        updateProperties();
-    }
-    alpha_.updateBoundary(t + deltaT);
-    U_.updateBoundary(t + deltaT);
-    pRgh_.updateBoundary(t + deltaT);
+    // A free body's pose at t + dt is predicted; the mesh goes there.
+    if (body_) body_->predict(t, deltaT);
+    if (moving_) moveMeshTo(t + deltaT);
+    boundariesTo(t + deltaT);
+}
+
+void TwoPhaseFlow::moveMeshTo(double t) {
+    // Its grid flux, gravity and gh, and so the face gravity; the velocities
+    // (and the old-time levels) turned from the axes of the last placement
+    // into the new ones.
+    const Mat3 before = placement_.state.rotation();
+    placeMesh(t);
+    const Mat3 Q = placement_.state.rotation().transpose() * before;
+    momentum_->turnOldLevel(Q);
+    parallel::forEach(mesh_.nCells(), [&](Index c) { U_[c] = Q * U_[c]; });
+    updateRelativeFlux();
+    updateProperties();
+}
+
+void TwoPhaseFlow::boundariesTo(double t) {
+    const double deltaT = time_.deltaT();
+    alpha_.updateBoundary(t);
+    U_.updateBoundary(t);
+    pRgh_.updateBoundary(t);
     momentum_->syncComponents();
     parallel::forEach(mesh_.nFaces(), [&](Index f) { pressureCoefficient_[f] = deltaT * inverseRhoFace_[f]; });
     // A closed domain pins p (not p_rgh) in pRefCell, as interFoam does.
@@ -369,29 +391,57 @@ void TwoPhaseFlow::beginStep(double t, double deltaT) {
     pressure_->setReferenceValue(pRefValue_ - parallel::valueFromOwner(mesh_, pRefCell_, hydrostatic));
 }
 
-double TwoPhaseFlow::flowPass(int) {
+double TwoPhaseFlow::flowPass(int pass) {
     const double dt = time_.deltaT();
-    std::copy(U_.values().begin(), U_.values().end(), Upass_.begin());
     const auto t0 = Clock::now();
-    // Mesh placement of a moving grid goes here (before the flow).
-    updateMassFlux(dt);
+    // A free body: from the second pass on, a new pose from the loads of the
+    // last, and the mesh placed there, before the flow.
+    double poseChange = 0;
+    if (body_ && body_->coupled() && pass > 0) {
+        poseChange = body_->correct(*flowView_);
+        moveMeshTo(time_.time() + dt);
+        boundariesTo(time_.time() + dt);
+    }
+    bodySeconds_ += seconds(t0, Clock::now());
+    std::copy(U_.values().begin(), U_.values().end(), Upass_.begin());
+    const auto t1 = Clock::now();
+    // The coupling iterations of a free body keep alpha's face fraction and
+    // U's convection weights from their third on: the switches of the
+    // bounded schemes (Gamma's, measured on the light box of
+    // cases/floatingBox) would otherwise keep the flow, and the loads, in a
+    // two-cycle 1e-5 to 1e-4 apart, which no relaxation of the body removes.
+    const bool keep = body_ && body_->coupled() && pass >= 2;
+    updateMassFlux(dt, !keep);
+    momentum_->keepWeights(keep);
     pressure_->faceAcceleration(inverseRhoFace_, bodyForce_, *reconstruction_, acceleration_);
     momentum_->transposeViscousTerm(muFace_, transpose_);
     momentum_->predict(massFlux_, muFace_, acceleration_, dt);
-    const auto t1 = Clock::now();
+    const auto t2 = Clock::now();
     pressure_->correctBalanced(U_, acceleration_, pressureCoefficient_, inverseRhoFace_, bodyForce_,
                                *reconstruction_, dt, flux_);
     updateRelativeFlux();
     momentum_->zeroUnsolved(U_);
     U_.correctBoundary();
     momentum_->syncComponents();
-    momentumSeconds_ += seconds(t0, t1);
-    pressureSeconds_ += seconds(t1, Clock::now());
-    // The outer residual: the change of U over this pass, relative to max |U|.
-    return relativeVelocityChange(mesh_, U_.values(), Upass_);
+    momentumSeconds_ += seconds(t1, t2);
+    pressureSeconds_ += seconds(t2, Clock::now());
+    // The outer residual: the change of U over this pass, relative to max |U|;
+    // with a free body, the change of its pose (not known after the first
+    // pass), as the coupling converges where the flow's own passes stall on
+    // the switches of the alpha scheme at 1e-5.
+    const double change = relativeVelocityChange(mesh_, U_.values(), Upass_);
+    if (!body_) return change;
+    const auto t3 = Clock::now();
+    updateStaticPressure();
+    body_->measureLoads(p_, U_, mu_, placement_);
+    body_->countPass();
+    bodySeconds_ += seconds(t3, Clock::now());
+    if (!body_->coupled()) return change;
+    return pass == 0 ? 1.0 : poseChange;
 }
 
-void TwoPhaseFlow::transport(double, double deltaT) {
+void TwoPhaseFlow::transport(double t, double deltaT) {
+    if (body_) body_->accept(*flowView_, t + deltaT);
     const auto t0 = Clock::now();
     alphaEquation_->solve(convectingFlux(), deltaT);
     updateProperties();
@@ -468,7 +518,18 @@ std::string TwoPhaseFlow::progress() const {
     std::snprintf(line, sizeof(line), "U %d it  p_rgh %d it (%.1e)  alpha %d it  alpha [%.1e, 1%+.1e]  volume %+.1e",
                   u.iterations, p.iterations, p.finalResidual, alphaEquation_->iterations(), minAlpha_,
                   maxAlpha_ - 1.0, change);
+    if (body_) return std::string(line) + "  " + body_->progress(placement_);
     return line;
+}
+
+std::vector<SolverMode::History> TwoPhaseFlow::otherHistories() const {
+    if (!body_) return {};
+    return {{body_->name(), body_->historyColumns()}};
+}
+
+std::vector<std::vector<double>> TwoPhaseFlow::otherHistoryRows() const {
+    if (!body_) return {};
+    return {body_->historyRow(placement_)};
 }
 
 std::string TwoPhaseFlow::summary() const {
@@ -483,7 +544,9 @@ std::string TwoPhaseFlow::summary() const {
 }
 
 std::vector<StageTime> TwoPhaseFlow::stageTimes() const {
-    return {{"momentum", momentumSeconds_}, {"pressure", pressureSeconds_}, {"alpha", alphaSeconds_}};
+    std::vector<StageTime> out{{"momentum", momentumSeconds_}, {"pressure", pressureSeconds_}, {"alpha", alphaSeconds_}};
+    if (body_) out.push_back({"body", bodySeconds_});
+    return out;
 }
 
 namespace {

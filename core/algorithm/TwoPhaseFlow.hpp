@@ -26,6 +26,7 @@
 //   "solvers": {"U": {"type": "bicgstab"}, "p_rgh": {"type": "pcg"}, "alpha": {...}}
 #include "Export.hpp"
 #include "algorithm/AlphaEquation.hpp"
+#include "algorithm/BodyCoupling.hpp"
 #include "algorithm/Mixture.hpp"
 #include "algorithm/MomentumPredictor.hpp"
 #include "algorithm/PressureCorrector.hpp"
@@ -57,6 +58,8 @@ public:
     std::string historyName() const override { return "solver"; }
     std::vector<std::string> historyColumns() const override;
     std::vector<double> historyRow() const override;
+    std::vector<History> otherHistories() const override;
+    std::vector<std::vector<double>> otherHistoryRows() const override;
     std::string progress() const override;
     std::string summary() const override;
     std::vector<StageTime> stageTimes() const override;
@@ -81,11 +84,17 @@ private:
     void updateProperties();
     /// p = p_rgh + rho gh in cells and on boundary faces.
     void updateStaticPressure();
-    /// The mass flux m_f = rho_f^alpha F_f of the current flux (relative to the grid).
-    void updateMassFlux(double deltaT);
+    /// The mass flux m_f = rho_f^alpha F_f of the current flux (relative to
+    /// the grid), with alpha's face fraction found anew or kept.
+    void updateMassFlux(double deltaT, bool newFraction = true);
     /// The mesh placed at time t (motion/MeshMotion.hpp): gravity in mesh
     /// components (the store's too), gh in cells and on faces, the grid flux.
     void placeMesh(double t);
+    /// Inside a step: the mesh placed at time t, the velocities and old-time
+    /// levels turned into its axes, the face gravity of the new gh.
+    void moveMeshTo(double t);
+    /// Boundary values at time t, the pressure coefficients and reference.
+    void boundariesTo(double t);
     /// relativeFlux_ = flux_ - gridFlux_ (a moving mesh only).
     void updateRelativeFlux();
     /// The flux that convects U and alpha: relative to the grid.
@@ -98,6 +107,8 @@ private:
     fields::Gravity gravity_;         ///< in mesh components (the inertial one turned)
     fields::Gravity inertialGravity_;  ///< as the case gives it
     std::unique_ptr<motion::MeshMotion> motion_;
+    std::unique_ptr<BodyCoupling> body_;         ///< the body the mesh is attached to (bodies)
+    std::unique_ptr<body::FlowView> flowView_;  ///< the flow as the body's force models see it
     motion::MeshPlacement placement_;
     bool moving_ = false;
     std::vector<double> gridFlux_, relativeFlux_;
@@ -125,7 +136,7 @@ private:
 
     double gravityTime_ = 0;  ///< sqrt(rho2 h / ((rho1 - rho2) g)), h the smallest cell height along g
     double waterVolume0_ = 0, waterVolume_ = 0, minAlpha_ = 0, maxAlpha_ = 1, continuityError_ = 0;
-    double momentumSeconds_ = 0, pressureSeconds_ = 0, alphaSeconds_ = 0;
+    double momentumSeconds_ = 0, pressureSeconds_ = 0, alphaSeconds_ = 0, bodySeconds_ = 0;
 };
 
 }  // namespace numels::algorithm

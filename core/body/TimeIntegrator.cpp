@@ -35,7 +35,6 @@ RigidBodyState TimeIntegrator::advance(const RigidBodyState& old, const Wrench& 
 
     RigidBodyState s = old;
     s.velocity = Pt * old.velocity + dt * Pt * (oldLoads.force + newLoads.force) / (2.0 * m.mass);
-    s.position = old.position + 0.5 * dt * (Pt * old.velocity + s.velocity);
 
     // Newton on G(w1) = Pr [I (w1 - w0)/dt + wm x I wm - Mb] + (1 - Pr) w1 = 0.
     const Vec3 M0 = R0.transpose() * oldLoads.moment;
@@ -51,6 +50,17 @@ RigidBodyState TimeIntegrator::advance(const RigidBodyState& old, const Wrench& 
         w1 -= step;
         if (step.norm() <= 1e-15 * (1.0 + w1.norm())) break;
     }
+    return withVelocities(old, s.velocity, w1, dt);
+}
+
+RigidBodyState TimeIntegrator::withVelocities(const RigidBodyState& old, const Vec3& v1, const Vec3& w1,
+                                              double dt) const {
+    const Mat3 R0 = old.rotation();
+    const Vec3 v0 = dynamics_.translationProjector(R0) * old.velocity;
+    const Vec3 w0 = dynamics_.rotationProjector(R0) * old.angularVelocity;
+    RigidBodyState s;
+    s.velocity = v1;
+    s.position = old.position + 0.5 * dt * (v0 + v1);
     s.angularVelocity = w1;
     s.orientation = (old.orientation * rotationBy(dt * 0.5 * (w0 + w1))).normalized();
     return s;

@@ -23,6 +23,9 @@ public:
     /// The state at t + dt from `old` at t, the loads at t and the loads at t + dt.
     RigidBodyState advance(const RigidBodyState& old, const Wrench& oldLoads, const Wrench& newLoads,
                            double dt) const;
+    /// The pose at t + dt of the same rule for given velocities at t + dt
+    /// (v1 inertial, w1 body axes): what a relaxed coupling iterate places.
+    RigidBodyState withVelocities(const RigidBodyState& old, const Vec3& v1, const Vec3& w1, double dt) const;
     const NewtonEuler& dynamics() const { return dynamics_; }
 
 private:

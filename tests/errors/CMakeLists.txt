@@ -101,7 +101,9 @@ numels_error_test(forcesWithoutViscosity "viscosityField: this run has no dynami
                   check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=output.functions=[{\"type\":\"forces\",\"name\":\"lid\",\"patches\":[\"lid\"],\"centreOfRotation\":[0.5,0.5,0.05],\"viscosityField\":\"Mu\"}]")
 numels_error_test(forcesWithoutFlow "pressureField: this run has no pressure field \"p\""
                   check ${base} "--set=output.functions=[{\"type\":\"forces\",\"name\":\"walls\",\"patches\":[\"walls\"],\"centreOfRotation\":[0,0,0]}]")
-numels_error_test(bodiesNotReadYet "bodies: no solver mode reads \"bodies\" yet"
+numels_error_test(bodiesInTwoPhaseOnly "bodies: bodies are solved by physics.model \"twoPhase\" only so far"
+                  check ${base} "--set=bodies=[{\"name\":\"hull\",\"patches\":[\"walls\"],\"centreOfMass\":[0,0,0]}]")
+numels_error_test(bodyMissingKey "bodies\\[0\\]: missing required key \"patches\""
                   check ${base} "--set=bodies=[{\"name\":\"hull\"}]")
 
 # The harness itself: each of these must fail (WILL_FAIL), so that a numels that
@@ -264,3 +266,19 @@ set_tests_properties(errors.listSchemesSection errors.listSolversSection errors.
 # A function object named as one of the run's own files.
 numels_error_test(functionNamedAsTheLog "the name \"log.txt\" is taken by the run's own output"
                   check ${base} "--set=output.functions=[{\"type\":\"lineSample\",\"name\":\"log.txt\",\"fields\":[\"alpha\"],\"start\":[0,0.5,0.05],\"end\":[1,0.5,0.05]}]")
+
+# A body's input, each caught before any step (cases/floatingBox: one free box).
+set(floatingBox ${PROJECT_SOURCE_DIR}/cases/floatingBox)
+numels_error_test(bodyInertiaNotPositiveDefinite "bodies\\[0\\].inertia: expected a symmetric positive definite 3x3 matrix"
+                  check ${floatingBox} "--set=bodies.0.inertia=[[1,0,0],[0,-1,0],[0,0,1]]")
+numels_error_test(bodyMisspeltDof "bodies\\[0\\].motion.dof\\[0\\]: unknown degree of freedom \"heav\"; did you mean \"heave\""
+                  check ${floatingBox} "--set=bodies.0.motion.dof=[\"heav\"]")
+numels_error_test(bodyPatchMissing "bodies\\[0\\].patches\\[0\\]: the mesh has no patch \"hull\""
+                  check ${floatingBox} "--set=bodies.0.patches=[\"hull\"]")
+numels_error_test(bodyThrustTableOutOfOrder "thrust.table\\[2\\]: time 1 s is out of time order"
+                  check ${floatingBox}
+                  "--set=bodies.0.forces=[{\"type\":\"thruster\",\"point\":[0,0,0],\"angle\":0,\"thrust\":{\"table\":[[0,1],[2,3],[1,4]],\"interpolation\":\"step\"}}]")
+numels_error_test(bodyDofFreeAndPrescribed "prescribed.heave: \"heave\" is both free \\(dof\\) and prescribed"
+                  check ${floatingBox} "--set=bodies.0.motion.prescribed={\"heave\":{\"type\":\"constantVelocity\",\"velocity\":1}}")
+numels_error_test(bodyAndCaseMotion "motion: the mesh moves with the body: give its motion as bodies\\[0\\].motion"
+                  check ${floatingBox} "--set=motion={\"type\":\"prescribed\"}")

@@ -1,0 +1,152 @@
+// The 2-D box of cases/floatingBox (beam B = 0.5 m, 0.3 m high, built at a
+// draft of 0.15 m, its mass that of a 0.13 m draft) released in open water,
+// the whole mesh moving with it:
+//   * with heave alone free, a force and a moment that would surge, pitch and
+//     yaw it leave those five DoF exactly at their start (to the bit);
+//   * its heave oscillates about the equilibrium 2 cm up with the period of
+//     its hydrostatic restoring C = rho g B against its mass and added mass:
+//     T = 2 pi sqrt((m + a) / C), a = rho pi B^2 / 8 per unit length (a flat
+//     plate's at high frequency; the 2-D added mass grows at lower ones, so
+//     the measured period is longer: within 15 %), and the radiated waves damp it;
+//   * a light box (0.2 of water's density) driven far from equilibrium, where
+//     the added mass is several times its own, converges in every step;
+//   * a run stopped at t = 0.1 s and restarted reproduces the history of the
+//     uninterrupted run to 0.2 s to round-off (1e-12 relative): the body's
+//     state, its loads at t and the coupling's relaxation are checkpointed.
+#include "CaseRunner.hpp"
+#include "TestFolder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace numels::verification {
+namespace {
+
+constexpr double rhoWater = 998.2, beam = 0.5, height = 0.3, thickness = 0.02, g = 9.81;
+
+// The columns of a history CSV by name, and its rows.
+struct History {
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+    std::size_t column(const std::string& name) const {
+        for (std::size_t i = 0; i < columns.size(); ++i)
+            if (columns[i] == name) return i;
+        ADD_FAILURE() << "no column " << name;
+        return 0;
+    }
+};
+
+History readHistory(const std::filesystem::path& file) {
+    History h;
+    std::ifstream in(file);
+    std::string line, cell;
+    std::getline(in, line);
+    for (std::stringstream s(line); std::getline(s, cell, ',');) h.columns.push_back(cell);
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        for (std::stringstream s(line); std::getline(s, cell, ',');) row.push_back(std::stod(cell));
+        h.rows.push_back(row);
+    }
+    return h;
+}
+
+TEST(FloatingBox, HeaveAloneFreeKeepsTheOtherFiveDofExactlyAtTheirStart) {
+    TwoPhaseRun run("floatingBox",
+                    {"time.endTime=0.1", "output.functions=[]",
+                     R"(bodies.0.forces=[{"type":"constantForce","force":[0.5,0.3,0],"point":[0.1,0,0.05],"frame":"body"},{"type":"constantMoment","moment":[0.1,0.05,0.02]}])"});
+    run.run();
+    const auto& s = run.solver->placement().state;
+    EXPECT_GT(s.position.z(), 1e-4) << "the box rises";
+    EXPECT_EQ(s.position.x(), 0.0);
+    EXPECT_EQ(s.position.y(), thickness / 2);
+    EXPECT_EQ(s.velocity.x(), 0.0);
+    EXPECT_EQ(s.velocity.y(), 0.0);
+    EXPECT_EQ(s.angularVelocity, Vec3::Zero());
+    EXPECT_EQ(s.orientation.w(), 1.0);
+    EXPECT_EQ(s.orientation.vec(), Vec3::Zero());
+}
+
+TEST(FloatingBox, HeavesWithThePeriodOfItsRestoringAndAddedMass) {
+    TwoPhaseRun run("floatingBox", {"time.endTime=1.3", "time.writeInterval=10"});
+    run.loop->run();
+    const History h = readHistory(run.outputDir / "history" / "box.csv");
+    const std::size_t z = h.column("z [m]"), iterations = h.column("coupling iterations");
+    // Crossings of the equilibrium, 2 cm above the start (draft 0.15 -> 0.13).
+    const double equilibrium = 0.02;
+    std::vector<double> crossings;
+    double overshoot = 0;
+    for (std::size_t i = 1; i < h.rows.size(); ++i) {
+        const double a = h.rows[i - 1][z] - equilibrium, b = h.rows[i][z] - equilibrium;
+        if (a * b < 0) crossings.push_back(h.rows[i - 1][0] + (h.rows[i][0] - h.rows[i - 1][0]) * a / (a - b));
+        if (crossings.size() == 1) overshoot = std::max(overshoot, b);
+    }
+    ASSERT_GE(crossings.size(), 2u);
+    const double period = 2.0 * (crossings[1] - crossings[0]);
+    const double mass = rhoWater * beam * 0.13 * thickness;
+    const double added = rhoWater * std::numbers::pi * beam * beam / 8 * thickness;
+    const double restoring = rhoWater * g * beam * thickness;
+    const double estimate = 2 * std::numbers::pi * std::sqrt((mass + added) / restoring);
+    RecordProperty("period", std::to_string(period));
+    RecordProperty("periodEstimate", std::to_string(estimate));
+    RecordProperty("overshootRatio", std::to_string(overshoot / equilibrium));
+    EXPECT_NEAR(period / estimate, 1.0, 0.15);
+    EXPECT_GT(overshoot / equilibrium, 0.2) << "it oscillates";
+    EXPECT_LT(overshoot / equilibrium, 0.9) << "the waves it makes damp it";
+    double mean = 0;
+    for (const auto& r : h.rows) mean += r[iterations];
+    RecordProperty("couplingIterations", std::to_string(mean / h.rows.size()));
+}
+
+TEST(FloatingBox, ALightBoxConvergesInEveryStep) {
+    const double mass = 0.2 * rhoWater * beam * height * thickness;  // equilibrium draft 0.06 m, built at 0.15 m
+    TwoPhaseRun run("floatingBox", {"time.endTime=0.3", "time.writeInterval=10", "bodies.0.mass=" + exactNumber(mass)});
+    run.loop->run();
+    const History h = readHistory(run.outputDir / "history" / "box.csv");
+    const std::size_t iterations = h.column("coupling iterations"), change = h.column("coupling change");
+    const std::size_t w = h.column("w [m/s]");
+    double most = 0, mean = 0;
+    for (const auto& r : h.rows) {
+        most = std::max(most, r[iterations]);
+        mean += r[iterations];
+        EXPECT_LT(r[change], 1e-5) << "t = " << r[0];
+    }
+    RecordProperty("couplingIterationsMean", std::to_string(mean / h.rows.size()));
+    RecordProperty("couplingIterationsMax", std::to_string(most));
+    EXPECT_LT(most, 20) << "the limit, nOuterCorrectors, is never reached";
+    EXPECT_GT(h.rows.back()[w], 0.1) << "it rises fast";
+}
+
+TEST(FloatingBox, RestartReproducesTheUninterruptedHistory) {
+    const std::filesystem::path whole = testFolder() / "whole" / "output", parts = testFolder() / "parts" / "output";
+    const std::vector<std::string> set{"time.endTime=0.2", "time.writeInterval=10"};
+    TwoPhaseRun(("floatingBox"), set, whole).loop->run();
+    {
+        auto first = set;
+        first.push_back("time.endTime=0.1");
+        TwoPhaseRun("floatingBox", first, parts).loop->run();
+    }
+    TwoPhaseRun restarted("floatingBox", set, parts, true);
+    EXPECT_DOUBLE_EQ(restarted.loop->time().time(), 0.1);
+    restarted.loop->run();
+    const History a = readHistory(whole / "history" / "box.csv"), b = readHistory(parts / "history" / "box.csv");
+    ASSERT_GT(a.rows.size(), 100u);
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    for (std::size_t i = 0; i < a.rows.size(); ++i)
+        for (std::size_t j = 0; j < a.rows[i].size(); ++j) {
+            const double x = a.rows[i][j], y = b.rows[i][j];
+            if (std::abs(x) > 1e-14 || std::abs(y) > 1e-14)
+                ASSERT_LT(std::abs(x - y) / std::max(std::abs(x), std::abs(y)), 1e-12)
+                    << "row " << i << " (t = " << x << "), " << a.columns[j];
+        }
+}
+
+}  // namespace
+}  // namespace numels::verification
