@@ -34,9 +34,10 @@ ParamSpec bodyParameters() {
     ParamSpec s;
     s.required("name", ParamType::string, "", "the body's name: output/history/<name>.csv")
         .required("patches", ParamType::stringList, "", "the mesh patches that are the body's surface")
-        .optional("mass", ParamType::number, "kg", "the body's mass (a free body)")
+        .optional("mass", ParamType::number, "kg", "the body's mass (read by rigidBody6DoF)")
         .required("centreOfMass", ParamType::vector, "m", "where the centre of mass is in the mesh as built")
-        .optional("inertia", ParamType::any, "kg m2", "the inertia tensor about the centre of mass, body axes (3 rows)")
+        .optional("inertia", ParamType::any, "kg m2",
+                  "the inertia tensor about the centre of mass, body axes, 3 rows (read by rigidBody6DoF)")
         .optional("motion", ParamType::any, "", "\"fixed\" (default), {\"type\": \"prescribed\", ...} or "
                                                 "{\"type\": \"rigidBody6DoF\", \"dof\": [...]}")
         .optional("forces", ParamType::any, "", "force models on a free body: [{\"type\": \"thruster\", ...}]");
@@ -56,10 +57,11 @@ std::unique_ptr<motion::MeshMotion> makeCaseMotion(const Dict& caseDict, const V
     const Dict motion = body.has("motion") ? body.sub("motion") : Dict::fromJson("fixed", body.file(), body.path() + ".motion");
     const std::string type = registry::typeOf(motion, "motion");
     if (type != "rigidBody6DoF") {
-        for (const char* key : {"forces", "mass", "inertia"})
-            if (body.has(key))
-                body.sub(key).fail(std::string("\"") + key + "\" belongs to a free body (motion rigidBody6DoF); this "
-                                   "body's motion is \"" + type + "\"");
+        // mass and inertia may stay (a drop test and its forced twin share a
+        // case); force models would act on nothing.
+        if (body.has("forces"))
+            body.sub("forces").fail("force models act on a free body (motion rigidBody6DoF); this body's motion is \"" +
+                                    type + "\"");
     } else {
         for (const char* key : {"mass", "inertia"})
             if (!body.has(key)) body.fail(std::string("a free body needs its \"") + key + "\"");

@@ -1,0 +1,80 @@
+// The cost of a free body: cases/floatingBox (3 960 cells, the box released
+// 2 cm below its equilibrium) to END_TIME, run alternately REPEATS times
+//   free   heave free (rigidBody6DoF), coupling iterations to 1e-5 of the
+//          body's velocity (at most 20 passes), the case as it is;
+//   fixed  the same box held (motion fixed: its loads measured and written),
+//          twoPhase's 2 outer passes;
+// µs per cell per time step split into momentum, pressure, alpha, body
+// (placing the mesh again, the loads, the 6-DoF solve), other (time step,
+// checks) and output; the passes a step; the cost of a pass. The runs are the
+// loop's own run(), as `numels run` does it, into a temporary folder; each
+// row shows the fastest of the repeats.
+//   build/tests/floatingBodyBench [END_TIME] [REPEATS]
+#include "CaseRunner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace numels;
+
+namespace {
+
+struct Row {
+    long steps = 0;
+    double wall = 1e300, momentum = 0, pressure = 0, alpha = 0, body = 0, output = 0, total = 0, passes = 0;
+};
+
+Row runOnce(const std::vector<std::string>& overrides) {
+    verification::TwoPhaseRun r("floatingBox", overrides);
+    const auto t0 = std::chrono::steady_clock::now();
+    r.loop->run();
+    Row row;
+    row.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto stage = [&](const char* s) { return verification::stageSeconds(*r.loop, s); };
+    const double perCellStep = 1e6 / (static_cast<double>(r.mesh->nCells()) * static_cast<double>(r.loop->steps()));
+    row.steps = r.loop->steps();
+    row.momentum = stage("momentum") * perCellStep;
+    row.pressure = stage("pressure") * perCellStep;
+    row.alpha = stage("alpha") * perCellStep;
+    row.body = stage("body") * perCellStep;
+    row.output = stage("output") * perCellStep;
+    row.total = row.wall * perCellStep;
+    const auto history = verification::ReferenceTable::read(r.outputDir / "history" / "box.csv");
+    const auto passes = history.column("coupling iterations");
+    for (double p : passes) row.passes += p / static_cast<double>(passes.size());
+    return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const double endTime = argc > 1 ? std::stod(argv[1]) : 0.3;
+    const int repeats = argc > 2 ? std::stoi(argv[2]) : 3;
+    const std::string end = "time.endTime=" + verification::exactNumber(endTime);
+    const std::vector<std::pair<std::string, std::vector<std::string>>> variants{
+        {"free", {end}},
+        {"fixed", {end, "bodies.0.motion=\"fixed\"", "solvers.nOuterCorrectors=2", "solvers.outerTolerance=0"}}};
+    std::vector<Row> best(variants.size());
+    for (int rep = 0; rep < repeats; ++rep)
+        for (std::size_t v = 0; v < variants.size(); ++v) {
+            const Row r = runOnce(variants[v].second);
+            if (r.wall < best[v].wall) best[v] = r;
+        }
+    std::printf("floatingBox to t = %g s, fastest of %d alternated run(s)\n\n", endTime, repeats);
+    std::printf("| body | steps | passes a step | us/cell/step | momentum | pressure | alpha | body | other | output | "
+                "us/cell/pass |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        const Row& r = best[v];
+        const double other = r.total - r.momentum - r.pressure - r.alpha - r.body - r.output;
+        std::printf("| %s | %ld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
+                    variants[v].first.c_str(), r.steps, r.passes, r.total, r.momentum, r.pressure, r.alpha, r.body,
+                    other, r.output, (r.momentum + r.pressure + r.body) / r.passes);
+    }
+    std::printf("\nfree / fixed: %.2f a step, %.2f a pass (momentum, pressure and body)\n", best[0].total / best[1].total,
+                ((best[0].momentum + best[0].pressure + best[0].body) / best[0].passes) /
+                    ((best[1].momentum + best[1].pressure + best[1].body) / best[1].passes));
+    return 0;
+}
