@@ -1,7 +1,7 @@
 // A case run on N MPI ranks gives what it gives on one process: the lid-driven
 // cavity and the periodic Taylor-Green vortex (incompressible), the 2-D and
-// 3-D dam breaks and a swaying, turning tank on a moving mesh (two-phase,
-// CICSAM) and the shear flow (alpha transport, CICSAM), decomposed by metis
+// 3-D dam breaks, a swaying, turning tank on a moving mesh and a floating box
+// (two-phase, CICSAM) and the shear flow (alpha transport, CICSAM), decomposed by metis
 // and by simple slabs. Run under mpirun on 1, 2 and 4 ranks (CMakeLists.txt): rank 0 runs
 // the case on its whole mesh alone, then every rank runs it distributed, and
 // rank 0 compares.
@@ -217,6 +217,17 @@ TEST(DistributedRun, SwayingAndTurningTankGivesTheSerialResults) {
               R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})", "time.endTime=0.1",
               "time.writeInterval=0.05"}),
         {"U", "p_rgh", "alpha"}, 1e-7);
+}
+
+// A free body: the box of cases/floatingBox, heave free, its loads summed
+// over the ranks and its coupling iterations the same on each (2 measured
+// by hand: the history to 1e-11).
+TEST(DistributedRun, FloatingBoxGivesTheSerialResults) {
+    expectSerialResults<TwoPhaseRun>(
+        "floatingBox",
+        with(tightSolvers, {R"(solvers.p_rgh={"type":"pcg","preconditioner":"DIC","tolerance":1e-12})",
+                            "time.endTime=0.05", "time.writeInterval=0.025"}),
+        {"U", "p_rgh", "alpha"}, "floatingBox", 1e-7);
 }
 
 // CICSAM's weights switch with the iterate (NVD), and the shear flow's 50
