@@ -9,8 +9,9 @@
 //     of 2 cm and 4°):
 //     the space conservation law of the rigid grid flux keeps alpha at 1 in
 //     every cell to 1e-9 and the water volume to 1e-12, as the mesh turns;
-//   * a uniform stream through the tank stays uniform (inertially) while the
-//     mesh turns: the old level turned into the new axes is exact;
+//   * a uniform stream through it (cases/freeStream) stays uniform
+//     (inertially) while the mesh turns: the old level turned into the new
+//     axes is exact;
 //   * the same motion applied to the half-full tank changes nothing when its
 //     amplitudes are zero: a `prescribed` motion at rest is the fixed mesh,
 //     to the bit.
@@ -71,24 +72,24 @@ TEST(MovingMesh, FullTankHeavingSwayingAndTurningKeepsAlphaAtOne) {
     EXPECT_GT(maxU, 1e-3) << "the walls move the water";
 }
 
-// A uniform stream (1, 0.5) m/s of water through the tank, every wall an
+// cases/freeStream: a uniform stream (1, 0.5) m/s of water through a box, every wall an
 // inflow or outflow of that velocity (inertial), while the mesh sways, heaves
 // and turns in its plane: the inertial velocity stays the stream's in every
 // cell to 1e-10, the turning of the mesh's axes being exact.
 TEST(MovingMesh, UniformStreamStaysUniformOnATurningMesh) {
-    TwoPhaseRun run(
-        "stillWater",
-        with(tight, {R"(initial.alpha={"value":1})", R"(initial.U={"value":[1,0.5,0]})",
-                     R"(boundary.walls={"U":{"type":"fixedValue","value":[1,0.5,0]},"p_rgh":"fixedFluxPressure","alpha":{"type":"fixedValue","value":1}})",
-                     R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"heave":{"type":"sine","amplitude":0.02,"period":0.5,"phase":90},"sway":{"type":"sine","amplitude":0.02,"period":0.7,"phase":90},"yaw":{"type":"sine","amplitude":10,"period":0.6,"phase":90}})",
-                     "time.endTime=0.3"}));
+    TwoPhaseRun run("freeStream", {"time.endTime=0.3", "time.writeInterval=10"});
     run.run();
     EXPECT_GT(run.loop->steps(), 20);
     const Mat3 R = run.solver->placement().state.rotation();
     EXPECT_GT(std::abs(R(0, 1)), 1e-3) << "the mesh has turned";
     double dU = 0;
-    for (Index c = 0; c < run.mesh->nCells(); ++c) dU = std::max(dU, (R * run.solver->U()[c] - Vec3(1, 0.5, 0)).norm());
+    double dAlpha = 0;
+    for (Index c = 0; c < run.mesh->nCells(); ++c) {
+        dU = std::max(dU, (R * run.solver->U()[c] - Vec3(1, 0.5, 0)).norm());
+        dAlpha = std::max(dAlpha, std::abs(run.solver->alpha()[c] - 1.0));
+    }
     EXPECT_LT(dU, 1e-10);
+    EXPECT_LT(dAlpha, 1e-10);
 }
 
 TEST(MovingMesh, PrescribedMotionAtRestIsTheFixedMesh) {
