@@ -140,6 +140,7 @@ std::vector<std::string> BodyCoupling::historyColumns() const {
     std::vector<std::string> c{"x [m]", "y [m]", "z [m]", "roll [deg]", "pitch [deg]", "yaw [deg]",
                                "u [m/s]", "v [m/s]", "w [m/s]", "p [deg/s]", "q [deg/s]", "r [deg/s]"};
     appendWrenchColumns(c, "");
+    appendWrenchColumns(c, "body-axes");
     appendWrenchColumns(c, "pressure");
     appendWrenchColumns(c, "viscous");
     for (const auto& load : motion_.otherLoads()) appendWrenchColumns(c, load.name);
@@ -160,6 +161,8 @@ std::vector<double> BodyCoupling::historyRow(const motion::MeshPlacement& placem
     const auto others = motion_.otherLoads();
     for (const auto& load : others) total += load.load;
     appendWrench(row, total);
+    const Eigen::Quaterniond toBody = placement.state.orientation.conjugate();
+    appendWrench(row, {toBody * total.force, toBody * total.moment});
     appendWrench(row, pressure_);
     appendWrench(row, viscous_);
     for (const auto& load : others) appendWrench(row, load.load);

@@ -15,8 +15,9 @@
 //               "forces": [{"type": "spring", ...}]}]
 // output/history/<name>.csv: t, the pose (x y z of the centre of mass,
 // roll pitch yaw [deg]), its velocities (u v w, p q r [deg/s] in body axes),
-// the total load and its parts (pressure, viscous, weight, each force model)
-// in inertial axes about the centre of mass, and the coupling iterations.
+// the total load in inertial and in body axes, its parts (pressure,
+// viscous, weight, each force model) in inertial axes, all about the centre
+// of mass, and the coupling iterations.
 #include "Export.hpp"
 #include "Types.hpp"
 #include "body/ForceModel.hpp"

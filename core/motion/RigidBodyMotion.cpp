@@ -22,6 +22,16 @@ const Dict& requireBody(const MeshMotionContext& context, const Dict& dict) {
     return *context.body;
 }
 
+// The mass properties the equations use: about the pivot if there is one
+// (the parallel-axis theorem), else about the centre of mass.
+body::MassProperties rotationMass(const Dict& body, const Dict& motion) {
+    body::MassProperties m = body::MassProperties::read(body);
+    if (!motion.has("pivot")) return m;
+    const Vec3 r = body.get<Vec3>("centreOfMass") - motion.get<Vec3>("pivot");
+    m.inertia += m.mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    return m;
+}
+
 body::DofFrame readFrame(const Dict& dict) {
     const auto frame = dict.get<std::string>("dofFrame");
     return frame == "body" ? body::DofFrame::body : body::DofFrame::inertial;
@@ -41,19 +51,31 @@ ParamSpec RigidBodyMotion::parameters() {
         .optional("prescribed", ParamType::object, nlohmann::json::object(), "",
                   "translations given as functions of time (inertial): {\"surge\": {\"type\": \"constantVelocity\", "
                   "\"velocity\": 2}}")
+        .optional("pivot", ParamType::vector, "m",
+                  "a point fixed in space the body turns about (mesh coordinates as built); translations then held")
         .optional("relaxation", ParamType::object, nlohmann::json::object(), "",
                   "Aitken relaxation of the coupling iterations: {\"initialFactor\": 0.5, \"maxFactor\": 1}");
     return s;
 }
 
 RigidBodyMotion::RigidBodyMotion(const MeshMotionContext& context, const Dict& dict)
-    : integrator_(body::NewtonEuler(body::MassProperties::read(requireBody(context, dict)),
-                                    body::DofMask::parse(dict, "dof"), readFrame(dict))),
+    : integrator_(body::NewtonEuler(rotationMass(requireBody(context, dict), dict), body::DofMask::parse(dict, "dof"),
+                                    readFrame(dict))),
       gravity_(context.gravity) {
     const Dict& bodyDict = *context.body;
     const auto& mass = integrator_.dynamics().mass();
     length_ = std::sqrt(mass.inertia.trace() / (2.0 * mass.mass));
     centre_ = bodyDict.get<Vec3>("centreOfMass");
+    if (dict.has("pivot")) {
+        pivot_ = dict.get<Vec3>("pivot");
+        arm_ = centre_ - *pivot_;
+        const auto t = integrator_.dynamics().free().translations();
+        if (t[0] || t[1] || t[2] || !dict.sub("prescribed").keys().empty())
+            dict.fail("a body on a pivot turns about it: its translations can be neither free nor prescribed "
+                      "(dof roll, pitch, yaw only)", "pivot");
+        if (dict.get<Vec3>("velocity").norm() > 0)
+            dict.fail("a body on a pivot starts with the velocity its rotation gives its centre of mass", "velocity");
+    }
     start_.position = centre_;
     start_.velocity = dict.get<Vec3>("velocity");
     start_.angularVelocity = degree * dict.get<Vec3>("angularVelocity");
@@ -110,7 +132,11 @@ RigidBodyMotion::RigidBodyMotion(const MeshMotionContext& context, const Dict& d
                                            {bodyDict.get<std::string>("name")}, list.at(i)));
         }
     }
-    old_ = current_ = start_;
+    // The prescribed DoF at t = 0 (a towing speed); on a pivot, the centre of
+    // mass's velocity from the rotation.
+    old_ = start_;
+    applyPrescribed(old_, 0.0);
+    current_ = old_;
     saved_.assign(stateSize, 0.0);
     pack();
 }
@@ -118,11 +144,22 @@ RigidBodyMotion::RigidBodyMotion(const MeshMotionContext& context, const Dict& d
 MeshPlacement RigidBodyMotion::at(double) const { return {current_, centre_, true}; }
 
 void RigidBodyMotion::applyPrescribed(body::RigidBodyState& s, double t) const {
+    if (pivot_) {
+        const Vec3 arm = s.orientation * arm_;
+        s.position = *pivot_ + arm;
+        s.velocity = s.inertialAngularVelocity().cross(arm);
+        return;
+    }
     for (int k = 0; k < 3; ++k)
         if (const auto& m = prescribed_[static_cast<std::size_t>(k)]) {
             s.position[k] = start_.position[k] + m->value(t);
             s.velocity[k] = m->rate(t);
         }
+}
+
+body::Wrench RigidBodyMotion::aboutRotationCentre(const body::Wrench& w, const body::RigidBodyState& s) const {
+    if (!pivot_) return w;
+    return {w.force, w.moment + (s.orientation * arm_).cross(w.force)};
 }
 
 body::Wrench RigidBodyMotion::externalLoads(const body::RigidBodyState& state, double t,
@@ -137,14 +174,16 @@ void RigidBodyMotion::predict(double t, double dt) {
     dt_ = dt;
     relaxation_.beginStep();
     // The loads of t held over the step: second order in the pose.
-    current_ = integrator_.advance(old_, oldLoads_, oldLoads_, dt);
+    const body::Wrench old = aboutRotationCentre(oldLoads_, old_);
+    current_ = integrator_.advance(old_, old, old, dt);
     applyPrescribed(current_, t + dt);
 }
 
 double RigidBodyMotion::correct(const body::Wrench& fluidLoads, const body::FlowView& flow) {
     body::Wrench loads = fluidLoads;
     loads += externalLoads(current_, t_ + dt_, flow);
-    body::RigidBodyState mapped = integrator_.advance(old_, oldLoads_, loads, dt_);
+    body::RigidBodyState mapped =
+        integrator_.advance(old_, aboutRotationCentre(oldLoads_, old_), aboutRotationCentre(loads, current_), dt_);
     applyPrescribed(mapped, t_ + dt_);
     // Aitken on the velocities (angular ones as the speed at the radius of gyration).
     std::array<double, 6> x{}, xm{};

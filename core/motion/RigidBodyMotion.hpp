@@ -12,7 +12,13 @@
 //               "motion": {"type": "rigidBody6DoF", "dof": ["heave", "pitch"], "dofFrame": "inertial",
 //                          "prescribed": {"surge": {"type": "constantVelocity", "velocity": 2}}}}]
 // DoF neither free nor prescribed are held at their start. Prescribed DoF
-// (a towing speed) are inertial translations.
+// (a towing speed) are inertial translations. With a `pivot` (a point fixed
+// in space, mesh coordinates as built) the body turns about it, not about
+// its centre of mass: a tank rolling on a hinge, a pendulum. Then
+//     I_P dw/dt + w x (I_P w) = M_P,   I_P = I_G + m (|r|^2 1 - r r^T)
+// in body axes, r the centre of mass from the pivot and M_P the moment of
+// every load about the pivot; the centre of mass follows at P + R r.
+// Translations can be neither free nor prescribed with a pivot.
 #include "body/AitkenRelaxation.hpp"
 #include "body/ForceModel.hpp"
 #include "body/PrescribedMotion.hpp"
@@ -46,8 +52,12 @@ public:
     body::Wrench externalLoads(const body::RigidBodyState& state, double t, const body::FlowView& flow) const;
 
 private:
-    /// The latest pose with the prescribed DoF set at time t.
+    /// The latest pose with the prescribed DoF set at time t, and with a
+    /// pivot, the centre of mass where the rotation puts it.
     void applyPrescribed(body::RigidBodyState& s, double t) const;
+    /// Loads about the centre of mass of `s` as the equations take them:
+    /// about the pivot if there is one.
+    body::Wrench aboutRotationCentre(const body::Wrench& w, const body::RigidBodyState& s) const;
     /// The saved arrays from old_ and oldLoads_ and back.
     void pack();
     void unpack();
@@ -60,6 +70,8 @@ private:
     body::RigidBodyState start_, old_, current_;
     body::Wrench oldLoads_;     ///< all loads at t
     std::array<std::optional<body::DofMotion>, 3> prescribed_;  ///< surge, sway, heave
+    std::optional<Vec3> pivot_;  ///< the fixed point it turns about (inertial)
+    Vec3 arm_ = Vec3::Zero();    ///< r: the centre of mass from the pivot, body axes
     std::vector<std::pair<std::string, std::unique_ptr<body::ForceModel>>> forces_;
     double t_ = 0, dt_ = 0;
     std::vector<NamedLoad> otherLoads_;  ///< at the accepted state
