@@ -25,7 +25,7 @@ void printParams(const registry::EntryInfo& e, std::ostream& out) {
         return;
     }
     // Columns as wide as their longest entry (a key of 22 letters ran into its type).
-    std::size_t keyWidth = 3, typeWidth = 4, defaultWidth = 7;
+    std::size_t keyWidth = 3, typeWidth = 4, defaultWidth = 7, unitWidth = 6;
     const auto typeOf = [](const dictionary::Param& p) {
         return p.choices.empty() ? dictionary::describe(p.type) : std::string("one of");
     };
@@ -36,13 +36,14 @@ void printParams(const registry::EntryInfo& e, std::ostream& out) {
         keyWidth = std::max(keyWidth, p.name.size());
         typeWidth = std::max(typeWidth, typeOf(p).size());
         defaultWidth = std::min<std::size_t>(std::max(defaultWidth, defaultOf(p).size()), 30);
+        unitWidth = std::max(unitWidth, p.unit.size());  // "N m s/rad" ran into its description
     }
     const auto column = [](std::size_t w) { return std::setw(static_cast<int>(w + 2)); };
     out << "  " << std::left << column(keyWidth) << "key" << column(typeWidth) << "type" << column(defaultWidth)
-        << "default" << std::setw(8) << "unit" << "description\n";
+        << "default" << column(unitWidth) << "unit" << "description\n";
     for (const auto& p : e.params->params()) {
         out << "  " << column(keyWidth) << p.name << column(typeWidth) << typeOf(p) << column(defaultWidth)
-            << defaultOf(p) << std::setw(8) << (p.unit.empty() ? "-" : p.unit) << p.description;
+            << defaultOf(p) << column(unitWidth) << (p.unit.empty() ? "-" : p.unit) << p.description;
         if (!p.choices.empty()) out << " [" << dictionary::joinNames(p.choices) << "]";
         out << '\n';
     }

@@ -282,3 +282,31 @@ numels_error_test(bodyDofFreeAndPrescribed "prescribed.heave: \"heave\" is both 
                   check ${floatingBox} "--set=bodies.0.motion.prescribed={\"heave\":{\"type\":\"constantVelocity\",\"velocity\":1}}")
 numels_error_test(bodyAndCaseMotion "motion: the mesh moves with the body: give its motion as bodies\\[0\\].motion"
                   check ${floatingBox} "--set=motion={\"type\":\"prescribed\"}")
+
+# The torsional spring and damper and the timeSeries loads on a body: read and
+# checked by `numels check` (a relative CSV file from the case folder).
+set(forceFiles ${CMAKE_CURRENT_SOURCE_DIR}/forces)
+add_test(NAME errors.bodyTorsionalAndTimeSeriesForcesAreValid
+         COMMAND ${expectSuccess} "^Case OK" ${numels} check ${floatingBox}
+                 "--set=bodies.0.forces=[{\"type\":\"torsionalSpring\",\"axis\":[0,1,0],\"frame\":\"body\",\"stiffness\":3},{\"type\":\"torsionalDamper\",\"axis\":[0,1,0],\"damping\":0.2},{\"type\":\"timeSeries\",\"file\":\"${forceFiles}/towline.csv\",\"frame\":\"body\"}]")
+set_tests_properties(errors.bodyTorsionalAndTimeSeriesForcesAreValid PROPERTIES LABELS "errors;quick")
+numels_error_test(bodyTimeSeriesMissingFile
+                  "bodies\\[0\\]\\.forces\\[0\\]\\.file: cannot open \".*cases/floatingBox/loads/nothere\\.csv\" \\(a relative file is taken from the folder of .*cases/floatingBox/case\\.json\\)"
+                  check ${floatingBox} "--set=bodies.0.forces=[{\"type\":\"timeSeries\",\"file\":\"loads/nothere.csv\"}]")
+numels_error_test(bodyTimeSeriesOutOfOrder
+                  "forces/outOfOrder\\.csv:4: time 0\\.25 s is out of time order \\(after 0\\.5 s on line 3\\)"
+                  check ${floatingBox} "--set=bodies.0.forces=[{\"type\":\"timeSeries\",\"file\":\"${forceFiles}/outOfOrder.csv\"}]")
+numels_error_test(bodyTorsionalSpringZeroAxis "bodies\\[0\\]\\.forces\\[0\\]\\.axis: expected a nonzero axis vector, found \\[0,0,0\\]"
+                  check ${floatingBox} "--set=bodies.0.forces=[{\"type\":\"torsionalSpring\",\"axis\":[0,0,0],\"stiffness\":3}]")
+# `numels list force` shows the new force models, and each its parameters.
+add_test(NAME errors.listForcesShowsTorsionalAndTimeSeries COMMAND ${expectSuccess}
+         "  timeSeries .*\n  torsionalDamper .*\n  torsionalSpring " ${numels} list force)
+add_test(NAME errors.listTorsionalSpringParameters COMMAND ${expectSuccess}
+         "  stiffness +number +\\(required\\) +N m/rad" ${numels} list force torsionalSpring)
+add_test(NAME errors.listTimeSeriesParameters COMMAND ${expectSuccess}
+         "  frame +one of +\"inertial\"" ${numels} list force timeSeries)
+# A unit longer than the unit column's default ("N m s/rad") keeps a space before its description.
+add_test(NAME errors.listLongUnitKeepsItsColumns COMMAND ${expectSuccess}
+         "  damping +number +\\(required\\) +N m s/rad +torsional damping c" ${numels} list force torsionalDamper)
+set_tests_properties(errors.listForcesShowsTorsionalAndTimeSeries errors.listTorsionalSpringParameters
+                     errors.listTimeSeriesParameters errors.listLongUnitKeepsItsColumns PROPERTIES LABELS "errors;quick")
