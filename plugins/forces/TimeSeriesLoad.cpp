@@ -64,7 +64,8 @@ std::string seconds(double t) {
 
 }  // namespace
 
-TimeSeriesLoad::TimeSeriesLoad(const ForceContext&, const Dict& dict) : bodyFrame_(dict.get<std::string>("frame") == "body") {
+TimeSeriesLoad::TimeSeriesLoad(const ForceContext&, const Dict& dict)
+    : bodyFrame_(dict.get<std::string>("frame") == "body") {
     read(dict, resolve(dict, dict.get<std::string>("file")));
 }
 
@@ -138,7 +139,8 @@ Wrench TimeSeriesLoad::compute(const RigidBodyState& state, double time, const F
         l = loads_.back();
     } else {
         // The last row at or before t, and the next.
-        const auto i = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), time) - times_.begin()) - 1;
+        const auto next = std::upper_bound(times_.begin(), times_.end(), time);
+        const auto i = static_cast<std::size_t>(next - times_.begin()) - 1;
         const double s = (time - times_[i]) / (times_[i + 1] - times_[i]);
         for (std::size_t k = 0; k < 6; ++k) l[k] = loads_[i][k] + s * (loads_[i + 1][k] - loads_[i][k]);
     }

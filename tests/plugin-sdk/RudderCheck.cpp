@@ -124,8 +124,8 @@ int main() {
               Vec3(-q * (CD0 + fAlpha * std::sin(a5) * std::sin(a5)), q * fAlpha * std::sin(a5) * std::cos(a5), 0),
               "angle table at 5 s");
 
-    check(errorOf(R"({"type": "rudder", "point": [0, 0, 0], "area": 0, "aspectRatio": 1})").find("area: expected a rudder area > 0") !=
-              std::string::npos,
+    check(errorOf(R"({"type": "rudder", "point": [0, 0, 0], "area": 0, "aspectRatio": 1})")
+                  .find("area: expected a rudder area > 0") != std::string::npos,
           "zero area is an input error");
     check(errorOf(R"({"type": "rudder", "point": [0, 0, 0], "area": 1, "aspectRatio": -1})")
                   .find("aspectRatio: expected an aspect ratio") != std::string::npos,
