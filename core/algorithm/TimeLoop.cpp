@@ -68,7 +68,7 @@ bool TimeLoop::step() {
         log_.info(line);
     }
     if (time_.shortenedFixedStep() && ++shortenedSteps_ <= 3) {
-        char line[200];
+        char line[320];
         std::snprintf(line, sizeof(line),
                       "note: step %ld is %.9g s, not the fixed %.9g s, to land on %s%s",
                       time_.step() + 1, dt, case_.section("time").get<double>("deltaT"),

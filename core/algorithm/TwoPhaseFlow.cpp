@@ -166,7 +166,7 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     fields::setInitialValues(alpha_, initial.sub("alpha"));
     fields::setInitialValues(U_, initial.sub("U"));
     // Initial velocities are inertial; regions and positions are in mesh coordinates.
-    if (moving_) parallel::forEach(nC, [&](Index c) { U_[c] = placement_.toMeshVector(U_[c]); });
+    if (moving_) parallel::forEach(nC, [&](Index cell) { U_[cell] = placement_.toMeshVector(U_[cell]); });
     fields::setInitialValues(pRgh_, initial.sub("p_rgh"));
     std::string outOfRange;
     for (Index i = 0; i < mesh_.nOwnedCells() && outOfRange.empty(); ++i)

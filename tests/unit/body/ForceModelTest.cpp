@@ -2,8 +2,7 @@
 // centre of mass of a yawed body, the paper's thrust schedule switching at
 // its times, a spring, a damper and body-fixed constant loads; tables out of
 // time order and misspelt keys are input errors.
-#include "InputError.hpp"
-#include "body/ForceModel.hpp"
+#include "ForceModelTesting.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,26 +12,7 @@
 namespace numels::body {
 namespace {
 
-class StillWater : public FlowView {
-public:
-    Vec3 velocity(const Vec3&) const override { return Vec3::Zero(); }
-    double density(const Vec3&) const override { return 998.2; }
-};
-
-std::unique_ptr<ForceModel> make(const std::string& json) {
-    return registry::Registry<ForceModel>::instance().create({"hull"}, Dict::parse(json, "case.json"));
-}
-
-std::string errorOf(const std::string& json) {
-    try {
-        make(json);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-constexpr double degree = std::numbers::pi / 180.0;
+using namespace forceTesting;
 
 TEST(Thruster, TenDegreesAtAPortJetOfAYawedBody) {
     const auto thruster = make(R"({"type": "thruster", "point": [-4.5, 1.5, 0.25], "thrust": 14500, "angle": 10})");

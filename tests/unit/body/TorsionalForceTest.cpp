@@ -3,8 +3,7 @@
 // body and inertial axes, the wrap at half a turn, the damper on the rate
 // about its axis alone; and the rig of a tuned liquid damper (roll free, the
 // spring and damper on body x) against the damped oscillator's solution.
-#include "InputError.hpp"
-#include "body/ForceModel.hpp"
+#include "ForceModelTesting.hpp"
 #include "body/TimeIntegrator.hpp"
 
 #include <gtest/gtest.h>
@@ -15,26 +14,7 @@
 namespace numels::body {
 namespace {
 
-class StillWater : public FlowView {
-public:
-    Vec3 velocity(const Vec3&) const override { return Vec3::Zero(); }
-    double density(const Vec3&) const override { return 998.2; }
-};
-
-std::unique_ptr<ForceModel> make(const std::string& json) {
-    return registry::Registry<ForceModel>::instance().create({"tank"}, Dict::parse(json, "case.json"));
-}
-
-std::string errorOf(const std::string& json) {
-    try {
-        make(json);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-constexpr double degree = std::numbers::pi / 180.0;
+using namespace forceTesting;
 
 RigidBodyState turned(double angle, const Vec3& axis) {
     RigidBodyState s;
