@@ -3,6 +3,8 @@
 // the whole mesh moving with it:
 //   * with heave alone free, a force and a moment that would surge, pitch and
 //     yaw it leave those five DoF exactly at their start (to the bit);
+//   * towed at a prescribed speed with heave and pitch free, it keeps the
+//     speed exactly and trims;
 //   * its heave oscillates about the equilibrium 2 cm up with the period of
 //     its hydrostatic restoring C = rho g B against its mass and added mass:
 //     T = 2 pi sqrt((m + a) / C), a = rho pi B^2 / 8 per unit length (a flat
@@ -72,6 +74,28 @@ TEST(FloatingBox, HeaveAloneFreeKeepsTheOtherFiveDofExactlyAtTheirStart) {
     EXPECT_EQ(s.angularVelocity, Vec3::Zero());
     EXPECT_EQ(s.orientation.w(), 1.0);
     EXPECT_EQ(s.orientation.vec(), Vec3::Zero());
+}
+
+// The towing-tank set-up: surge prescribed at 0.5 m/s (inertial), heave and
+// pitch free. The box keeps the towing speed and position exactly, sway,
+// roll and yaw stay exactly zero, it trims and sinks, and the coupling
+// converges in every step.
+TEST(FloatingBox, TowedWithHeaveAndPitchFreeKeepsItsTowingSpeed) {
+    TwoPhaseRun run("floatingBox",
+                    {"time.endTime=0.2", "time.writeInterval=10",
+                     R"(bodies.0.motion={"type":"rigidBody6DoF","dof":["heave","pitch"],"prescribed":{"surge":{"type":"constantVelocity","velocity":0.5}}})"});
+    run.loop->run();
+    const auto& s = run.solver->placement().state;
+    EXPECT_DOUBLE_EQ(s.velocity.x(), 0.5);
+    EXPECT_NEAR(s.position.x(), 0.5 * run.loop->time().time(), 1e-12);
+    EXPECT_EQ(s.velocity.y(), 0.0);
+    EXPECT_EQ(s.position.y(), thickness / 2);
+    const Vec3 angles = s.rollPitchYaw();
+    EXPECT_EQ(angles.x(), 0.0);
+    EXPECT_EQ(angles.z(), 0.0);
+    EXPECT_GT(std::abs(angles.y()), 1e-3) << "the tow trims it";
+    const History h = readHistory(run.outputDir / "history" / "box.csv");
+    for (const auto& r : h.rows) EXPECT_LT(r[h.column("coupling iterations")], 20) << "t = " << r[0];
 }
 
 TEST(FloatingBox, HeavesWithThePeriodOfItsRestoringAndAddedMass) {
