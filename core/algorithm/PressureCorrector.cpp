@@ -1,5 +1,6 @@
 #include "algorithm/PressureCorrector.hpp"
 
+#include "fields/BoundaryBuilder.hpp"
 #include "fvm/FluxSums.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "parallel/Communicator.hpp"
@@ -100,6 +101,38 @@ void PressureCorrector::solve(std::span<const double> faceCoefficient, std::span
     // The flux the pressure equation made divergence-free: same coefficients and correction.
     laplacian_.faceFlux(faceCoefficient, p_, gradP_, lapFlux_);
     parallel::forEach(nF, [&](Index f) { flux[f] = fluxHat_[f] - lapFlux_[f]; });
+}
+
+void PressureCorrector::projectFlux(const fields::FieldStore& store, std::span<double> flux) {
+    // phi's conditions: p's kinds, with homogeneous values.
+    nlohmann::json conditions = nlohmann::json::object();
+    bool fixed = false;
+    for (Index patch = 0; patch < static_cast<Index>(mesh_.patches().size()); ++patch) {
+        const auto type = mesh_.patches()[patch].type;
+        if (type != mesh::PatchType::patch && type != mesh::PatchType::wall) continue;  // empty, symmetry: their own
+        const bool fixes = p_.boundary(patch).fixesValue();
+        fixed = fixed || fixes;
+        conditions[mesh_.patches()[patch].name]["pcorr"] =
+            fixes ? nlohmann::json{{"type", "fixedValue"}, {"value", 0}} : nlohmann::json("zeroGradient");
+    }
+    fields::CellField<double> phi("pcorr", mesh_, 0.0);
+    fields::buildBoundary(phi, Dict::fromJson(conditions, "(the start-up projection)"), store);
+    phi.correctBoundary();
+
+    fvm::netOutflow(mesh_, flux, div_);
+    eq_.setZero();
+    laplacian_.assembleImplicit(ones_, phi, eq_);
+    parallel::forEach(mesh_.nCells(), [&](Index c) { eq_.source[c] -= div_[c]; });
+    if (!fixed && pRefCell_ >= 0) eq_.diag[pRefCell_] += eq_.diag[pRefCell_];  // phi = 0 there
+    A_.fill(eq_);
+    std::fill(x_.begin(), x_.end(), 0.0);
+    solver_->solve(A_, eq_.source, x_);
+    std::copy(x_.begin(), x_.end(), phi.values().begin());
+    halo_.update(phi.values());
+    phi.correctBoundary();
+    gradient_.gradientOf(phi, gradP_);
+    laplacian_.faceFlux(ones_, phi, gradP_, lapFlux_);
+    parallel::forEach(mesh_.nFaces(), [&](Index f) { flux[f] -= lapFlux_[f]; });
 }
 
 void PressureCorrector::correct(fields::CellField<Vec3>& U, std::span<const Vec3> acceleration,

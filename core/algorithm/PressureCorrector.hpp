@@ -66,6 +66,15 @@ public:
                          std::span<const double> bodyForce, const fvm::FaceReconstruction& reconstruction,
                          double deltaT, std::span<double> flux);
 
+    /// Makes `flux` divergence-free with the least change of potential form:
+    /// -div(grad phi) = -div F, F -= snGrad(phi) |S|, phi = 0 where p fixes
+    /// its value and of zero gradient elsewhere (OpenFOAM's correctPhi). At
+    /// the start of a run whose walls already move in fluid at rest, the
+    /// flux of the initial velocity does not match the walls'; without this
+    /// the first step's old flux carries that mismatch into alpha. `store`
+    /// holds what phi's conditions read.
+    void projectFlux(const fields::FieldStore& store, std::span<double> flux);
+
     /// A flux per face added to the predicted flux F^ of every projection
     /// (the carried old flux, OldFluxCorrection); the span outlives this.
     void setCarriedFlux(std::span<const double> carried) { carried_ = carried; }

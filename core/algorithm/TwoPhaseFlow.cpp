@@ -208,6 +208,9 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
         flux_[f] = (g.w[f] * U_[o] + (1.0 - g.w[f]) * U_[n]).dot(g.Sf[f]);
     }
     for (Index f = mesh_.nInternalFaces(); f < nF; ++f) flux_[f] = U_.boundaryFaceValue(f).dot(g.Sf[f]);
+    // Walls that already move at the start (a sine from zero phase, OpenFOAM's
+    // SDA, a tow at its speed) in fluid at rest: the flux is made to match them.
+    if (moving_) pressure_->projectFlux(context.store, flux_);
     updateRelativeFlux();
     updateProperties();
     pRgh_.updateBoundary(time_.time());

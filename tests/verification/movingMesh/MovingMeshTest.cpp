@@ -92,6 +92,21 @@ TEST(MovingMesh, UniformStreamStaysUniformOnATurningMesh) {
     EXPECT_LT(dAlpha, 1e-10);
 }
 
+// A full tank whose walls already move at t = 0 (a sway and a roll from zero
+// phase) in water at rest: the start-up projection makes the first flux
+// match the walls, so alpha stays at 1 to 1e-9 (2e-3 off without it).
+TEST(MovingMesh, WallsMovingAtTheStartKeepAFullTankFull) {
+    TwoPhaseRun run(
+        "stillWater",
+        with(tight, {R"(initial.alpha={"value":1})",
+                     R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"sway":{"type":"sine","amplitude":0.02,"period":0.7},"yaw":{"type":"sine","amplitude":4,"period":0.6}})",
+                     "time.endTime=0.1"}));
+    run.run();
+    double dAlpha = 0;
+    for (Index c = 0; c < run.mesh->nCells(); ++c) dAlpha = std::max(dAlpha, std::abs(run.solver->alpha()[c] - 1.0));
+    EXPECT_LT(dAlpha, 1e-9);
+}
+
 TEST(MovingMesh, PrescribedMotionAtRestIsTheFixedMesh) {
     const std::vector<std::string> set = with(tight, {"time.endTime=0.05"});
     TwoPhaseRun fixed("stillWater", set);
