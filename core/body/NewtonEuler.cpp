@@ -16,10 +16,11 @@ Mat3 projector(const std::array<bool, 3>& flags, const Mat3& axes) {
 
 }  // namespace
 
-NewtonEuler::NewtonEuler(MassProperties mass, DofMask free, DofFrame frame)
-    : mass_(std::move(mass)), free_(free), frame_(frame) {}
+NewtonEuler::NewtonEuler(MassProperties mass, DofMask free, DofFrame frame, std::optional<Mat3> translationSpace)
+    : mass_(std::move(mass)), free_(free), frame_(frame), translationSpace_(std::move(translationSpace)) {}
 
 Mat3 NewtonEuler::translationProjector(const Mat3& R) const {
+    if (translationSpace_) return *translationSpace_;
     return projector(free_.translations(), frame_ == DofFrame::inertial ? Mat3::Identity() : R);
 }
 

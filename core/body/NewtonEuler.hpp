@@ -14,13 +14,18 @@
 #include "body/MassProperties.hpp"
 #include "body/RigidBodyState.hpp"
 
+#include <optional>
+
 namespace numels::body {
 
 enum class DofFrame { inertial, body };
 
 class NUMELS_API NewtonEuler {
 public:
-    NewtonEuler(MassProperties mass, DofMask free, DofFrame frame);
+    /// `translationSpace`, if given, confines the translations to a subspace
+    /// of inertial axes instead of the DoF set's (a line d d^T, a plane
+    /// 1 - n n^T); the set's translations must then be empty.
+    NewtonEuler(MassProperties mass, DofMask free, DofFrame frame, std::optional<Mat3> translationSpace = std::nullopt);
 
     const MassProperties& mass() const { return mass_; }
     const DofMask& free() const { return free_; }
@@ -41,6 +46,7 @@ private:
     MassProperties mass_;
     DofMask free_;
     DofFrame frame_;
+    std::optional<Mat3> translationSpace_;
 };
 
 }  // namespace numels::body

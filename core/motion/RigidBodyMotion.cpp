@@ -32,6 +32,20 @@ body::MassProperties rotationMass(const Dict& body, const Dict& motion) {
     return m;
 }
 
+// A line (its direction) or a plane (its normal) the centre of mass moves
+// along or in, inertial: the projector onto it.
+std::optional<Mat3> translationSpace(const Dict& dict) {
+    if (dict.has("line") && dict.has("plane")) dict.fail("give a line or a plane, not both", "plane");
+    for (const char* key : {"line", "plane"}) {
+        if (!dict.has(key)) continue;
+        const Vec3 v = dict.get<Vec3>(key);
+        if (!(v.norm() > 0) || !v.allFinite()) dict.fail("expected a non-zero vector", key);
+        const Vec3 u = v.normalized();
+        return std::string(key) == "line" ? Mat3(u * u.transpose()) : Mat3(Mat3::Identity() - u * u.transpose());
+    }
+    return std::nullopt;
+}
+
 body::DofFrame readFrame(const Dict& dict) {
     const auto frame = dict.get<std::string>("dofFrame");
     return frame == "body" ? body::DofFrame::body : body::DofFrame::inertial;
@@ -51,6 +65,10 @@ ParamSpec RigidBodyMotion::parameters() {
         .optional("prescribed", ParamType::object, nlohmann::json::object(), "",
                   "translations given as functions of time (inertial): {\"surge\": {\"type\": \"constantVelocity\", "
                   "\"velocity\": 2}}")
+        .optional("line", ParamType::vector, "",
+                  "a direction (inertial) the centre of mass moves along, instead of surge, sway, heave in dof")
+        .optional("plane", ParamType::vector, "",
+                  "the normal (inertial) of a plane the centre of mass moves in, instead of surge, sway, heave in dof")
         .optional("pivot", ParamType::vector, "m",
                   "a point fixed in space the body turns about (mesh coordinates as built); translations then held")
         .optional("relaxation", ParamType::object, nlohmann::json::object(), "",
@@ -60,12 +78,20 @@ ParamSpec RigidBodyMotion::parameters() {
 
 RigidBodyMotion::RigidBodyMotion(const MeshMotionContext& context, const Dict& dict)
     : integrator_(body::NewtonEuler(rotationMass(requireBody(context, dict), dict), body::DofMask::parse(dict, "dof"),
-                                    readFrame(dict))),
+                                    readFrame(dict), translationSpace(dict))),
       gravity_(context.gravity) {
     const Dict& bodyDict = *context.body;
     const auto& mass = integrator_.dynamics().mass();
     length_ = std::sqrt(mass.inertia.trace() / (2.0 * mass.mass));
     centre_ = bodyDict.get<Vec3>("centreOfMass");
+    if (dict.has("line") || dict.has("plane")) {
+        const char* key = dict.has("line") ? "line" : "plane";
+        const auto t = integrator_.dynamics().free().translations();
+        if (t[0] || t[1] || t[2])
+            dict.fail("with a line or a plane the translations are its own: leave surge, sway and heave out of dof", key);
+        if (!dict.sub("prescribed").keys().empty() || dict.has("pivot"))
+            dict.fail("a line or a plane takes no prescribed translation and no pivot", key);
+    }
     if (dict.has("pivot")) {
         pivot_ = dict.get<Vec3>("pivot");
         arm_ = centre_ - *pivot_;

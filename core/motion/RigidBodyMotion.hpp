@@ -18,7 +18,9 @@
 //     I_P dw/dt + w x (I_P w) = M_P,   I_P = I_G + m (|r|^2 1 - r r^T)
 // in body axes, r the centre of mass from the pivot and M_P the moment of
 // every load about the pivot; the centre of mass follows at P + R r.
-// Translations can be neither free nor prescribed with a pivot.
+// Translations can be neither free nor prescribed with a pivot. A `line`
+// (a direction) or a `plane` (its normal), inertial, confines the centre
+// of mass to move along or in it, in place of surge, sway and heave.
 #include "body/AitkenRelaxation.hpp"
 #include "body/ForceModel.hpp"
 #include "body/PrescribedMotion.hpp"

@@ -4,7 +4,8 @@
 // centre of mass, roll free, started with 10 deg/s. Small swings have the
 // period T = 2 pi sqrt(I_P / (m g d)), I_P = I_G + m d^2; the centre of mass
 // stays d from the pivot; pitch and yaw stay exactly zero; the step is
-// second order.
+// second order. And a body confined to a line or a plane slides under its
+// projected weight.
 #include "dictionary/Dict.hpp"
 #include "motion/RigidBodyMotion.hpp"
 #include "registry/Registry.hpp"
@@ -40,6 +41,7 @@ std::unique_ptr<MeshMotion> pendulum() {
 // Steps to endTime; the roll angle [rad] after each step.
 std::vector<double> swing(MeshMotion& m, double dt, double endTime, double* worstArm = nullptr) {
     const NoFlow flow;
+    m.accept({}, flow, 0.0);  // the loads of the start, as a solver mode gives them
     std::vector<double> roll;
     const int steps = static_cast<int>(std::lround(endTime / dt));
     for (int n = 0; n < steps; ++n) {
@@ -86,6 +88,39 @@ TEST(RigidBodyMotion, PendulumStepIsSecondOrder) {
 TEST(RigidBodyMotion, APivotWithAFreeTranslationIsRefused) {
     const Dict motion = Dict::parse(R"({"type": "rigidBody6DoF", "dof": ["roll", "heave"], "pivot": [0, 0, 0.5]})",
                                     "case.json");
+    EXPECT_THROW(registry::Registry<MeshMotion>::instance().create({&body, Vec3(0, 0, -g)}, motion), InputError);
+}
+
+// A body free to slide along a line 30 deg up from x, or in a plane, under
+// its weight alone: the constant projected gravity, which the midpoint rule
+// integrates exactly, x = x0 + (P g) t^2 / 2; nothing leaves the line or plane.
+TEST(RigidBodyMotion, ABodyOnALineOrInAPlaneSlidesUnderItsProjectedWeight) {
+    const Vec3 gravity(0, 0, -g);
+    for (const std::string constraint : {R"("line": [0.8660254037844386, 0, 0.5])", R"("plane": [0, 1, 1])"}) {
+        SCOPED_TRACE(constraint);
+        const Dict motion = Dict::parse(R"({"type": "rigidBody6DoF", "dof": [], )" + constraint + "}", "case.json");
+        auto m = registry::Registry<MeshMotion>::instance().create({&body, gravity}, motion);
+        const NoFlow flow;
+        m->accept({}, flow, 0.0);  // the loads of the start, as a solver mode gives them
+        const double dt = 0.01;
+        for (int n = 0; n < 100; ++n) {
+            m->predict(n * dt, dt);
+            for (int k = 0; k < 50 && m->correct({}, flow) > 1e-15; ++k) {
+            }
+            m->accept({}, flow, (n + 1) * dt);
+        }
+        const Vec3 x = m->at(1.0).state.position;
+        const Vec3 d = constraint.find("line") != std::string::npos ? Vec3(0.8660254037844386, 0, 0.5)
+                                                                     : Vec3(0, 1, 1).normalized();
+        const Mat3 P = constraint.find("line") != std::string::npos ? Mat3(d * d.transpose())
+                                                                    : Mat3(Mat3::Identity() - d * d.transpose());
+        EXPECT_LT((x - 0.5 * P * gravity).norm(), 1e-12);
+        EXPECT_GT(x.norm(), 1.0) << "it slides";
+    }
+}
+
+TEST(RigidBodyMotion, ALineWithAFreeTranslationIsRefused) {
+    const Dict motion = Dict::parse(R"({"type": "rigidBody6DoF", "dof": ["heave"], "line": [1, 0, 0]})", "case.json");
     EXPECT_THROW(registry::Registry<MeshMotion>::instance().create({&body, Vec3(0, 0, -g)}, motion), InputError);
 }
 
