@@ -4,6 +4,8 @@
 #include "fields/BoundaryBuilder.hpp"
 #include "mesh/PolyMesh.hpp"
 
+#include <algorithm>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -49,6 +51,32 @@ TEST_F(BoundaryFixture, InletOutletFollowsTheFluxSign) {
     const auto v = alpha.boundary(mesh->findPatch("left")).values();
     EXPECT_DOUBLE_EQ(v[0], 1.0);
     EXPECT_DOUBLE_EQ(v[1], 0.25);
+}
+
+// stillWaterAlpha on the left side (x = 0, four faces 0.25 high) with the
+// still-water level at y = 0.6: where flow enters, each face's wetted
+// fraction (1, 1, 0.4, 0); where it leaves, the cell's value. The level
+// follows the run's gravity, as it does when the mesh moves.
+TEST_F(BoundaryFixture, StillWaterAlphaGivesTheWettedFractionWhereFlowEnters) {
+    store.setGravity({Vec3(0, -9.81, 0), 0.6});
+    fields::CellField<double> alpha("alpha", *mesh, 0.3);
+    fields::buildBoundary(alpha, Dict::parse(R"({"left": {"alpha": "stillWaterAlpha"},
+        "right": {"alpha": "zeroGradient"}, "walls": {"alpha": "zeroGradient"}})", "case.json"), store);
+    const Index left = mesh->findPatch("left");
+    const Index start = mesh->patches()[left].start;
+    const auto& Cf = mesh->geometry().Cf;
+    auto expected = [&](Index f, double level) { return std::clamp((level - (Cf[f].y() - 0.125)) / 0.25, 0.0, 1.0); };
+    for (Index i = 0; i < 4; ++i) phi[start + i] = -1.0;  // inflow
+    phi[start + 3] = 1.0;                                   // the top face: outflow
+    alpha.updateBoundary(0.0);
+    alpha.correctBoundary();
+    for (Index i = 0; i < 3; ++i) EXPECT_NEAR(alpha.boundary(left).values()[i], expected(start + i, 0.6), 1e-14) << i;
+    EXPECT_DOUBLE_EQ(alpha.boundary(left).values()[3], 0.3);
+    // The mesh has moved up by 0.2: the level is 0.4 in its coordinates.
+    store.setGravity({Vec3(0, -9.81, 0), 0.4});
+    alpha.updateBoundary(0.1);
+    alpha.correctBoundary();
+    for (Index i = 0; i < 3; ++i) EXPECT_NEAR(alpha.boundary(left).values()[i], expected(start + i, 0.4), 1e-14) << i;
 }
 
 TEST_F(BoundaryFixture, SymmetryRemovesTheNormalVelocity) {
