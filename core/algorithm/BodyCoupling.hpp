@@ -46,24 +46,6 @@ NUMELS_API std::unique_ptr<motion::MeshMotion> makeCaseMotion(const Dict& caseDi
 /// The keys of a bodies[i] entry.
 NUMELS_API ParamSpec bodyParameters();
 
-/// The fluid near the body for force models: U and rho at inertial points.
-class NUMELS_API MeshFlowView : public body::FlowView {
-public:
-    MeshFlowView(const mesh::PolyMesh& mesh, const fields::CellField<Vec3>& U, const fields::CellField<double>& rho,
-                 const motion::MeshPlacement& placement)
-        : mesh_(mesh), U_(U), rho_(rho), placement_(placement) {}
-    Vec3 velocity(const Vec3& point) const override;
-    double density(const Vec3& point) const override;
-
-private:
-    /// The value of the owned cell holding the point, summed over the ranks (NaN outside the mesh).
-    std::vector<double> sample(const Vec3& point, bool vector) const;
-    const mesh::PolyMesh& mesh_;
-    const fields::CellField<Vec3>& U_;
-    const fields::CellField<double>& rho_;
-    const motion::MeshPlacement& placement_;
-};
-
 class NUMELS_API BodyCoupling {
 public:
     /// bodies[0] of the case; its patches must exist. `motion` is the mesh's.

@@ -1,6 +1,7 @@
 #include "algorithm/TwoPhaseFlow.hpp"
 
 #include "algorithm/BodyCoupling.hpp"
+#include "algorithm/MeshFlowView.hpp"
 #include "algorithm/Case.hpp"
 #include "algorithm/SavedState.hpp"
 #include "fields/BoundaryBuilder.hpp"
