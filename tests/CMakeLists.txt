@@ -14,10 +14,18 @@ function(numels_label_discovered_tests target)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
 endfunction()
 
+# Test files compile in batches of eight (one translation unit a batch): each
+# file's cost is mostly parsing gtest and the core headers, so CI builds in far
+# less time. A batch needs its files' file-local names to differ.
+function(numels_unity_batches target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endfunction()
+
 # numels_add_unit_test(NAME <name> SOURCES <files> [LIBRARIES <libs>])
 function(numels_add_unit_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBRARIES;DEPENDS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
+  numels_unity_batches(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE numels_core GTest::gmock GTest::gtest GTest::gtest_main ${T_LIBRARIES})
   target_compile_options(${T_NAME} PRIVATE ${NUMELS_WARNINGS})
   target_compile_definitions(${T_NAME} PRIVATE NUMELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

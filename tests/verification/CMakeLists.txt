@@ -7,6 +7,7 @@
 function(numels_add_verification_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
+  numels_unity_batches(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE numels_verification_support GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_options(${T_NAME} PRIVATE ${NUMELS_WARNINGS})
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -14,11 +14,10 @@ namespace {
 
 using testing::HasSubstr;
 
-Dict sample() { return test::sampleCase(); }
 using test::errorOf;
 
 TEST(Dict, ReadsTypedValuesByKeyPath) {
-    const Dict d = sample();
+    const Dict d = test::sampleCase();
     EXPECT_DOUBLE_EQ(d.sub("time").get<double>("endTime"), 2.0);
     const Dict block = d.sub("mesh").list("blocks").at(0);
     EXPECT_EQ(block.path(), "mesh.blocks[0]");
@@ -35,7 +34,7 @@ TEST(Dict, WrongTypeNamesPathExpectedAndFound) {
 }
 
 TEST(Dict, MissingRequiredKeySaysSo) {
-    const std::string msg = errorOf([&] { sample().sub("time").get<double>("writeInterval"); });
+    const std::string msg = errorOf([&] { test::sampleCase().sub("time").get<double>("writeInterval"); });
     EXPECT_THAT(msg, HasSubstr("time: missing required key \"writeInterval\""));
 }
 
@@ -69,7 +68,7 @@ TEST(Dict, MissingFileIsAnInputError) {
 }
 
 TEST(Dict, OverrideSetsNestedArrayEntry) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("mesh.blocks.0.cells=[8,8,1]");
     EXPECT_EQ((d.sub("mesh").list("blocks").at(0).get<std::array<int, 3>>("cells")), (std::array<int, 3>{8, 8, 1}));
     d.applyOverride("mesh.blocks[0].cells[1]=16");
@@ -77,13 +76,13 @@ TEST(Dict, OverrideSetsNestedArrayEntry) {
 }
 
 TEST(Dict, OverrideTakesBareWordAsString) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("schemes.convection.alpha=HRIC");
     EXPECT_EQ(d.sub("schemes").sub("convection").get<std::string>("alpha"), "HRIC");
 }
 
 TEST(Dict, OverrideOfMissingParentSuggestsKey) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     const std::string msg = errorOf([&] { d.applyOverride("tiem.endTime=3"); });
     EXPECT_THAT(msg, HasSubstr("no key \"tiem\""));
     EXPECT_THAT(msg, HasSubstr("did you mean \"time\""));

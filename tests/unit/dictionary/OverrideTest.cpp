@@ -15,7 +15,6 @@ namespace {
 using testing::HasSubstr;
 using testing::StartsWith;
 
-Dict sample() { return test::sampleCase(); }
 using test::errorOf;
 
 TEST(Override, MalformedKeysAreRejectedQuotingTheArgument) {
@@ -34,16 +33,16 @@ TEST(Override, MalformedKeysAreRejectedQuotingTheArgument) {
     };
     for (const auto& [arg, why] : cases) {
         SCOPED_TRACE(arg);
-        Dict d = sample();
+        Dict d = test::sampleCase();
         const std::string msg = errorOf([&] { d.applyOverride(arg); });
         EXPECT_THAT(msg, StartsWith("--set " + arg + ": malformed KEY"));
         EXPECT_THAT(msg, HasSubstr(why));
-        EXPECT_EQ(d.json(), sample().json());  // nothing applied
+        EXPECT_EQ(d.json(), test::sampleCase().json());  // nothing applied
     }
 }
 
 TEST(Override, NumbersJsonRejectsGetTheirJsonSpelling) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     EXPECT_THAT(errorOf([&] { d.applyOverride("time.deltaT=.5"); }),
                 HasSubstr("--set time.deltaT=.5: VALUE .5 is not a JSON number; write 0.5"));
     EXPECT_THAT(errorOf([&] { d.applyOverride("time.deltaT=-.5"); }), HasSubstr("write -0.5"));
@@ -56,7 +55,7 @@ TEST(Override, NumbersJsonRejectsGetTheirJsonSpelling) {
 }
 
 TEST(Override, EmptyOrBrokenValueIsAnError) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     EXPECT_THAT(errorOf([&] { d.applyOverride("time.endTime="); }), HasSubstr("--set time.endTime=: VALUE is empty"));
     EXPECT_THAT(errorOf([&] { d.applyOverride("time.endTime=1e999"); }),
                 HasSubstr("--set time.endTime=1e999: VALUE holds a number out of range: 1e999"));
@@ -65,7 +64,7 @@ TEST(Override, EmptyOrBrokenValueIsAnError) {
 }
 
 TEST(Override, ValidKeysStillWork) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("mesh.blocks.0.cells=[8,8,1]");
     d.applyOverride("mesh.blocks[0].max[2]=0.2");
     d.applyOverride("mesh.type=openfoam");
@@ -77,14 +76,14 @@ TEST(Override, ValidKeysStillWork) {
 }
 
 TEST(Override, IndexIntoAnObjectOrHugeIndexIsAnError) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     EXPECT_THAT(errorOf([&] { d.applyOverride("time[0]=1"); }), HasSubstr("time is an object, not an array"));
     EXPECT_THAT(errorOf([&] { d.applyOverride("mesh.blocks.99999999999999999999999.cells=1"); }),
                 HasSubstr("expected an index"));
 }
 
 TEST(Override, ErrorInAnOverriddenValueNamesTheOverride) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("time.endTime=\"soon\"");
     const std::string msg = errorOf([&] { d.sub("time").get<double>("endTime"); });
     EXPECT_THAT(msg, StartsWith("--set time.endTime=\"soon\": time.endTime: expected a number"));
@@ -95,7 +94,7 @@ TEST(Override, ErrorInAnOverriddenValueNamesTheOverride) {
 }
 
 TEST(Override, ErrorBelowAnOverriddenObjectNamesTheOverride) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("mesh.blocks[0]={\"min\":[0,0,0],\"cells\":\"many\"}");
     const Dict block = d.sub("mesh").list("blocks").at(0);
     EXPECT_THAT(errorOf([&] { block.get<std::vector<int>>("cells"); }),
@@ -105,14 +104,14 @@ TEST(Override, ErrorBelowAnOverriddenObjectNamesTheOverride) {
 TEST(Override, UnknownKeyAddedByAnOverrideNamesTheOverride) {
     ParamSpec spec;
     spec.required("endTime", ParamType::number, "s", "end").optional("deltaT", ParamType::number, 0.1, "s", "step");
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("time.endTme=1");
     EXPECT_THAT(errorOf([&] { d.sub("time").validated(spec, "time"); }),
                 StartsWith("--set time.endTme=1: time: unknown key \"endTme\" for time"));
 }
 
 TEST(Override, IntegerTooLargeForIntIsAnError) {
-    Dict d = sample();
+    Dict d = test::sampleCase();
     d.applyOverride("mesh.blocks.0.cells=[5000000000,1,1]");
     EXPECT_THAT(errorOf([&] { d.sub("mesh").list("blocks").at(0).get<std::array<int, 3>>("cells"); }),
                 HasSubstr("expected 3 integers [nx, ny, nz], found [5000000000,1,1]"));

@@ -1,6 +1,7 @@
 #pragma once
-// A unit-square 2-D block mesh for the field tests.
+// A unit-square 2-D block mesh for the field tests, and a field's volume integral.
 #include "dictionary/Dict.hpp"
+#include "fields/CellField.hpp"
 #include "mesh/MeshSource.hpp"
 
 #include <memory>
@@ -16,6 +17,13 @@ inline std::unique_ptr<mesh::PolyMesh> unitSquare(int n) {
                     "frontAndBack": {"type": "empty"}}}})";
     const Dict d = Dict::parse(json, "case.json");
     return registry::Registry<mesh::MeshSource>::instance().create({"."}, d.sub("mesh"))->build();
+}
+
+/// The sum of f times the cell volumes.
+inline double volumeIntegral(const fields::CellField<double>& f) {
+    double s = 0;
+    for (Index c = 0; c < f.size(); ++c) s += f[c] * f.mesh().geometry().V[c];
+    return s;
 }
 
 }  // namespace numels::test

@@ -12,19 +12,13 @@
 namespace numels {
 namespace {
 
-double integral(const fields::CellField<double>& f) {
-    double s = 0;
-    for (Index c = 0; c < f.size(); ++c) s += f[c] * f.mesh().geometry().V[c];
-    return s;
-}
-
 TEST(InitialValues, SampledCircleGivesItsAreaToSamplingAccuracy) {
     const auto mesh = test::unitSquare(32);
     fields::CellField<double> alpha("alpha", *mesh, 0.0);
     fields::setInitialValues(alpha, Dict::parse(R"({"value": 0, "samples": 6, "regions": [
         {"type": "cylinder", "centre": [0.5, 0.75, 0], "radius": 0.15, "value": 1}]})", "case.json"));
     const double exact = std::numbers::pi * 0.15 * 0.15 * 0.1;
-    EXPECT_NEAR(integral(alpha), exact, 2e-3 * exact);  // measured 8e-4: the midpoint samples of the tetrahedra
+    EXPECT_NEAR(test::volumeIntegral(alpha), exact, 2e-3 * exact);  // measured 8e-4: the midpoint samples of the tetrahedra
     for (Index c = 0; c < alpha.size(); ++c) {
         EXPECT_GE(alpha[c], 0.0);
         EXPECT_LE(alpha[c], 1.0);
@@ -37,7 +31,7 @@ TEST(InitialValues, HalfSpaceCutsCellsByItsPlaneNotByTheirCentres) {
     fields::CellField<double> alpha("alpha", *mesh, 0.0);
     fields::setInitialValues(alpha, Dict::parse(R"({"regions": [
         {"type": "halfSpace", "point": [0, 0.53, 0], "normal": [0, 1, 0], "value": 1}]})", "case.json"));
-    EXPECT_NEAR(integral(alpha), 0.053, 1e-14);  // of a 1 x 1 x 0.1 box
+    EXPECT_NEAR(test::volumeIntegral(alpha), 0.053, 1e-14);  // of a 1 x 1 x 0.1 box
 }
 
 TEST(InitialValues, LaterRegionsOverrideEarlierOnes) {
@@ -47,7 +41,7 @@ TEST(InitialValues, LaterRegionsOverrideEarlierOnes) {
     fields::setInitialValues(alpha, Dict::parse(R"({"value": 0, "regions": [
         {"type": "box", "min": [0.2, 0.2, -1], "max": [0.8, 0.8, 1], "value": 1},
         {"type": "box", "min": [0.4, 0.4, -1], "max": [0.6, 0.6, 1], "value": 0}]})", "case.json"));
-    EXPECT_NEAR(integral(alpha), (0.36 - 0.04) * 0.1, 1e-12);
+    EXPECT_NEAR(test::volumeIntegral(alpha), (0.36 - 0.04) * 0.1, 1e-12);
 }
 
 TEST(InitialValues, VectorValuesAndErrors) {

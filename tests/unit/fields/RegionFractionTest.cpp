@@ -15,12 +15,6 @@
 namespace numels {
 namespace {
 
-double integral(const fields::CellField<double>& f) {
-    double s = 0;
-    for (Index c = 0; c < f.size(); ++c) s += f[c] * f.mesh().geometry().V[c];
-    return s;
-}
-
 fields::CellField<double> initialAlpha(const mesh::PolyMesh& mesh, const std::string& json) {
     fields::CellField<double> alpha("alpha", mesh, 0.0);
     fields::setInitialValues(alpha, Dict::parse(json, "case.json"));
@@ -45,7 +39,7 @@ TEST(RegionFraction, HalfSpaceFillsAWarpedMeshWithTheAnalyticVolume) {
         sum += ((corner & 1) ^ ((corner >> 1) & 1) ^ ((corner >> 2) & 1) ? -1.0 : 1.0) * r * r * r;
     }
     const double exact = sum / 36;
-    EXPECT_NEAR(integral(alpha), exact, 1e-12 * exact);  // measured 3.8e-16
+    EXPECT_NEAR(test::volumeIntegral(alpha), exact, 1e-12 * exact);  // measured 3.8e-16
     for (Index c = 0; c < alpha.size(); ++c) {
         EXPECT_GE(alpha[c], 0.0);
         EXPECT_LE(alpha[c], 1.0);
@@ -57,7 +51,7 @@ TEST(RegionFraction, BoxFillsAWarpedMeshWithItsVolume) {
     const auto alpha = initialAlpha(*mesh, R"({"value": 0, "regions": [{"type": "box", "min": [0.21, 0.13, 0.34],
         "max": [0.66, 0.81, 0.9], "value": 1}]})");
     const double exact = 0.45 * 0.68 * 0.56;
-    EXPECT_NEAR(integral(alpha), exact, 1e-12 * exact);  // measured 3.2e-16
+    EXPECT_NEAR(test::volumeIntegral(alpha), exact, 1e-12 * exact);  // measured 3.2e-16
 }
 
 TEST(RegionFraction, ACutCellTakesTheShareOfEachValue) {
@@ -75,7 +69,7 @@ TEST(RegionFraction, ALaterRegionBlendsOverWhatTheEarlierLeft) {
     const auto alpha = initialAlpha(*mesh, R"({"value": 0, "regions": [
         {"type": "halfSpace", "point": [0, 0.5, 0], "normal": [0, 1, 0], "value": 1},
         {"type": "box", "min": [-1, -1, -1], "max": [0.25, 2, 2], "value": 0}]})");
-    EXPECT_NEAR(integral(alpha), 0.5 * 0.75, 1e-14);
+    EXPECT_NEAR(test::volumeIntegral(alpha), 0.5 * 0.75, 1e-14);
 }
 
 TEST(RegionFraction, CurvedRegionsAreSampledByDefault) {
@@ -84,8 +78,8 @@ TEST(RegionFraction, CurvedRegionsAreSampledByDefault) {
     const auto mesh = test::unitSquare(32);
     const std::string circle = R"({"type": "cylinder", "centre": [0.5, 0.75, 0], "radius": 0.15, "value": 1})";
     const double exact = std::numbers::pi * 0.15 * 0.15 * 0.1;
-    const double sampled = integral(initialAlpha(*mesh, R"({"value": 0, "regions": [)" + circle + "]}"));
-    const double centres = integral(initialAlpha(*mesh, R"({"value": 0, "samples": 1, "regions": [)" + circle + "]}"));
+    const double sampled = test::volumeIntegral(initialAlpha(*mesh, R"({"value": 0, "regions": [)" + circle + "]}"));
+    const double centres = test::volumeIntegral(initialAlpha(*mesh, R"({"value": 0, "samples": 1, "regions": [)" + circle + "]}"));
     EXPECT_NEAR(sampled, exact, 2e-3 * exact);
     EXPECT_GT(std::abs(centres - exact), 5 * std::abs(sampled - exact));
 }
@@ -119,7 +113,7 @@ TEST(RegionFraction, SinusoidalSurfaceHoldsTheIntegralOfItsHeight) {
     // cut by the tank's ends err by at most amplitude (k ds)^2 / 12 * ds *
     // depth each, 1.1e-9 of the volume together. Measured 6e-11 (and 1.3e-7
     // with 50 segments a wavelength).
-    EXPECT_NEAR(integral(initialAlpha(*mesh, tank.region(1000))), exact, 1.1e-9 * exact);
+    EXPECT_NEAR(test::volumeIntegral(initialAlpha(*mesh, tank.region(1000))), exact, 1.1e-9 * exact);
 }
 
 TEST(RegionFraction, SinusoidalSurfaceColumnsHaveTheMeanHeightOverThem) {

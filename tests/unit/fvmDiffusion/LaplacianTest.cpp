@@ -36,10 +36,6 @@ Orders measure(MeshKind kind, const test::Problem& problem, NonOrthogonalCorrect
     return o;
 }
 
-std::unique_ptr<fvm::GradientScheme> makeGradient(const mesh::PolyMesh& mesh, const std::string& name) {
-    return registry::Registry<fvm::GradientScheme>::instance().create({mesh}, Dict::parse("\"" + name + "\"", "x"));
-}
-
 struct OrderCase {
     MeshKind mesh;
     NonOrthogonalCorrection method;
@@ -184,7 +180,7 @@ TEST(Laplacian, DistortedMeshIsMoreThan30DegreesNonOrthogonal) {
 /// A diffusion operator and a field with a random interior on the distorted mesh.
 struct OperatorFixture : ::testing::Test {
     std::unique_ptr<mesh::PolyMesh> mesh = test::distortedSquare(8);
-    std::unique_ptr<fvm::GradientScheme> gradient = makeGradient(*mesh, "leastSquares");
+    std::unique_ptr<fvm::GradientScheme> gradient = registry::Registry<fvm::GradientScheme>::instance().create({*mesh}, Dict::parse(R"("leastSquares")", "x"));
     test::Problem problem = test::variableGammaProblem();
     std::vector<double> gamma = test::faceValues(*mesh, problem.gamma);
     std::unique_ptr<fields::CellField<double>> phi = test::makeField(*mesh, problem.exact, {"right"});

@@ -15,16 +15,16 @@ namespace {
 
 // phi = 2 y: changes along the left wall (x = 0, n = -x) only, so that zero
 // normal gradient holds and the face value can be exact.
-const Vec3 slope(0.0, 2.0, 0.0);
-double linear(const Vec3& x) { return slope.dot(x); }
+const Vec3 twiceYGradient(0.0, 2.0, 0.0);
+double twiceY(const Vec3& x) { return twiceYGradient.dot(x); }
 
 struct ZeroGradientFixture : ::testing::Test {
     std::unique_ptr<mesh::PolyMesh> mesh = test::distortedSquare(8);
     Index left = mesh->findPatch("left");
-    std::unique_ptr<fields::CellField<double>> phi = test::makeField(*mesh, linear, {"left"});
-    std::vector<Vec3> grad = std::vector<Vec3>(mesh->nCells(), slope);
+    std::unique_ptr<fields::CellField<double>> phi = test::makeField(*mesh, twiceY, {"left"});
+    std::vector<Vec3> grad = std::vector<Vec3>(mesh->nCells(), twiceYGradient);
     void SetUp() override {
-        const auto values = test::cellValues(*mesh, linear);
+        const auto values = test::cellValues(*mesh, twiceY);
         std::copy(values.begin(), values.end(), phi->data().begin());
     }
     /// Largest |face value - phi(C_f)| on the left wall.
@@ -32,7 +32,7 @@ struct ZeroGradientFixture : ::testing::Test {
         const auto& patch = mesh->patches()[left];
         double e = 0;
         for (Index i = 0; i < patch.size; ++i)
-            e = std::max(e, std::abs(phi->boundary(left).values()[i] - linear(mesh->geometry().Cf[patch.start + i])));
+            e = std::max(e, std::abs(phi->boundary(left).values()[i] - twiceY(mesh->geometry().Cf[patch.start + i])));
         return e;
     }
 };

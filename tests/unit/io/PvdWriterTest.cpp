@@ -12,13 +12,6 @@ namespace {
 
 using Entries = std::vector<std::pair<double, std::string>>;
 
-std::string readText(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 }  // namespace
 
 TEST(PvdWriter, ListsTimesInTheOrderAdded) {

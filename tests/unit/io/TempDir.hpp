@@ -1,8 +1,10 @@
 #pragma once
 // A fresh directory under the system temp folder, removed with its content
-// when the test ends: tests write nowhere else.
+// when the test ends: tests write nowhere else. And a written file read back.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -28,5 +30,13 @@ public:
 private:
     std::filesystem::path path_;
 };
+
+/// The file's bytes as a string.
+inline std::string readText(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 }  // namespace numels::io::test

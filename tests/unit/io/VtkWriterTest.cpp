@@ -12,13 +12,6 @@ namespace numels::io::test {
 
 namespace {
 
-std::string readText(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::vector<std::filesystem::path> filesIn(const std::filesystem::path& dir) {
     std::vector<std::filesystem::path> out;
     for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path().filename());

@@ -9,6 +9,7 @@ numels_add_unit_test(NAME test_parallel
 add_executable(test_parallel_mpi MpiCommunicatorTest.cpp DistributedKrylovTest.cpp DistributedAmgTest.cpp
                                 FieldGatherTest.cpp FunctionObjectsMpiTest.cpp
                                 ${PROJECT_SOURCE_DIR}/tests/unit/linear/TwoPhasePressure.cpp)
+numels_unity_batches(test_parallel_mpi)
 target_link_libraries(test_parallel_mpi PRIVATE numels_core GTest::gtest GTest::gtest_main numels_mesh_objects
                                                 numels_decomposition_objects numels_communicator_objects
                                                 numels_linear_objects numels_functions_objects numels_boundary_objects)

@@ -6,6 +6,8 @@
 #include "registry/Catalogue.hpp"
 #include "registry/PluginManifest.hpp"
 
+#include "RegistryTestSupport.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -23,14 +25,7 @@ namespace fs = std::filesystem;
 const fs::path pluginDir = NUMELS_PLUGIN_DIR;
 const fs::path testPluginDir = NUMELS_TEST_PLUGIN_DIR;
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 fs::path tempDir(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("numels-loader-" + name + "-" + std::to_string(::getpid()));

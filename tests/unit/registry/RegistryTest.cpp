@@ -1,6 +1,8 @@
 #include "registry/Registrar.hpp"
 #include "registry/RegistryImpl.hpp"
 
+#include "RegistryTestSupport.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -47,14 +49,7 @@ struct Circle : Shape {
 const registry::Registrar<Shape, Square> registerSquare{"square", "a square", Square::parameters()};
 const registry::Registrar<Shape, Circle> registerCircle{"circle", "a circle", Circle::parameters()};
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 using ShapeRegistry = registry::Registry<Shape>;
 

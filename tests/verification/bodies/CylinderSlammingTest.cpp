@@ -21,7 +21,8 @@
 #include <numbers>
 #include <string>
 
-namespace numels::verification {
+// A namespace of its own: test files compile in batches (tests/CMakeLists.txt).
+namespace numels::verification::cylinderSlamming {
 namespace {
 
 constexpr double diameter = 0.11, speed = 2.955, rhoWater = 1000, span = 0.01, gap = 0.002, g = 9.81;
@@ -86,4 +87,4 @@ TEST(SubmergedCylinder, HeavingInASineFeelsItsBuoyancyAndTheAddedMassOfACircle) 
 }
 
 }  // namespace
-}  // namespace numels::verification
+}  // namespace numels::verification::cylinderSlamming

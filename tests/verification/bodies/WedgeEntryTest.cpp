@@ -21,7 +21,8 @@
 #include <string>
 #include <vector>
 
-namespace numels::verification {
+// A namespace of its own: test files compile in batches (tests/CMakeLists.txt).
+namespace numels::verification::wedgeEntry {
 namespace {
 
 constexpr double speed = 6.15, rhoWater = 998.2, span = 0.01, keel = 0.004;
@@ -102,4 +103,4 @@ TEST(WedgeEntry, AtConstantSpeedForceAndWettedWidthLieBetweenVonKarmanAndWagner)
 }
 
 }  // namespace
-}  // namespace numels::verification
+}  // namespace numels::verification::wedgeEntry

@@ -18,7 +18,8 @@
 #include <cmath>
 #include <map>
 
-namespace numels::verification {
+// A namespace of its own: test files compile in batches (tests/CMakeLists.txt).
+namespace numels::verification::damBreak {
 namespace {
 
 constexpr double a = 0.05715, g = 9.81;
@@ -123,4 +124,4 @@ TEST(DamBreak, MartinMoyceFrontVolumeAndBounds) {
 }
 
 }  // namespace
-}  // namespace numels::verification
+}  // namespace numels::verification::damBreak
