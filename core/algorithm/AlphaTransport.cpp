@@ -63,8 +63,7 @@ AlphaTransport::AlphaTransport(const SolverModeContext& context, const Dict& phy
 
     if (c.dict().has("motion") && motion::makeMeshMotion(c.dict())->at(0.0).moving)
         c.dict().sub("motion").fail("a moving mesh is solved by physics.model \"twoPhase\" only so far");
-    if (c.dict().has("bodies"))
-        c.dict().sub("bodies").fail("bodies are solved by physics.model \"twoPhase\" only so far");
+    c.rejectTwoPhaseSections("alphaTransport");
     const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
     const double theta = thetaOf(schemes.get<std::string>("time"));
     ParamSpec convectionSpec;

@@ -36,9 +36,20 @@ ParamSpec Case::sections() {
                   "how the body-attached mesh moves: \"fixed\" (default) or {\"type\": \"prescribed\", ...} (twoPhase)")
         .optional("bodies", ParamType::any, "",
                   "the body the mesh is attached to: [{\"name\": ..., \"patches\": [...], \"motion\": ...}] (twoPhase)")
+        .optional("wave", ParamType::object, "",
+                  "the incoming regular wave: {\"type\": \"airy\", \"height\": ..., \"period\": ..., \"depth\": ...} (twoPhase)")
+        .optional("zones", ParamType::object, "",
+                  "absorbing and forcing zones by name: {\"outlet\": {\"type\": \"relaxation\", ...}} (twoPhase)")
         .optional("decomposition", ParamType::any, "",
                   "how a distributed run splits the mesh: \"metis\" (default) or {\"type\": \"simple\", \"n\": [2, 1, 1]}");
     return s;
+}
+
+void Case::rejectTwoPhaseSections(const std::string& modeName) const {
+    for (const char* section : {"bodies", "wave", "zones"})
+        if (dict_.has(section))
+            dict_.sub(section).fail("this section is solved by physics.model \"twoPhase\" only so far (the case's is \"" +
+                                    modeName + "\")");
 }
 
 Case::Case(const std::filesystem::path& path, const std::vector<std::string>& overrides, registry::PluginLoader& loader)

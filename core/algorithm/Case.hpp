@@ -23,6 +23,9 @@ public:
     const std::filesystem::path& dir() const { return dir_; }
     /// A section, or an empty object when the case leaves it out.
     Dict section(const std::string& name) const;
+    /// The sections only twoPhase solves ("bodies", "wave", "zones"): in a
+    /// case of another mode, each is an input error naming the one that does.
+    void rejectTwoPhaseSections(const std::string& modeName) const;
     std::unique_ptr<mesh::PolyMesh> buildMesh() const;
 
     /// The top-level keys of case.json.

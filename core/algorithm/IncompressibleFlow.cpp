@@ -81,8 +81,7 @@ IncompressibleFlow::IncompressibleFlow(const SolverModeContext& context, const D
 
     if (c.dict().has("motion") && motion::makeMeshMotion(c.dict())->at(0.0).moving)
         c.dict().sub("motion").fail("a moving mesh is solved by physics.model \"twoPhase\" only so far");
-    if (c.dict().has("bodies"))
-        c.dict().sub("bodies").fail("bodies are solved by physics.model \"twoPhase\" only so far");
+    c.rejectTwoPhaseSections("incompressible");
     const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
     theta_ = schemes.get<std::string>("time") == "Euler" ? 1.0 : 0.5;
     ParamSpec convectionSpec;

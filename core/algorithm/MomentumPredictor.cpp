@@ -114,6 +114,13 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
         }
         if (!source_.empty())
             for (Index c = 0; c < nC; ++c) eq_.source[c] += source_[c][k];
+        if (!relaxRate_.empty())
+            for (Index c = 0; c < nC; ++c)
+                if (relaxRate_[c] > 0) {
+                    const double mr = (convectiveForm ? density_[c] * V[c] : V[c]) * relaxRate_[c];
+                    eq_.diag[c] += mr;
+                    eq_.source[c] += mr * relaxTarget_[c][k];
+                }
         auto& beta = keptBeta_[static_cast<std::size_t>(k)];
         if (!(keepWeights_ && weightsKept_)) {
             faceWeights(comp, flux, deltaT);
@@ -126,7 +133,7 @@ void MomentumPredictor::predict(std::span<const double> flux, std::span<const do
         if (k == directions_.front())
             for (Index c = 0; c < nC; ++c) {
                 const double m = convectiveForm ? density_[c] * V[c] : V[c];
-                implicitRate_[c] = eq_.diag[c] / m - 1.0 / deltaT;
+                implicitRate_[c] = eq_.diag[c] / m - 1.0 / deltaT - (relaxRate_.empty() ? 0.0 : relaxRate_[c]);
             }
         A_.fill(eq_);
         std::copy(comp.values().begin(), comp.values().end(), x_.begin());

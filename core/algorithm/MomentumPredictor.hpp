@@ -63,6 +63,12 @@ public:
     void setInertia(std::span<const double> cellDensity) { density_ = cellDensity; }
     /// An explicit force per cell [N], added to every predict (outlives it).
     void setExplicitSource(std::span<const Vec3> source) { source_ = source; }
+    /// A relaxation r (u_target - u) per unit mass, implicit: rate r [1/s] and
+    /// target per cell (zones, waves/Zones.hpp; the spans outlive the predictor).
+    void setRelaxation(std::span<const double> rate, std::span<const Vec3> target) {
+        relaxRate_ = rate;
+        relaxTarget_ = target;
+    }
     /// sum_f mu_f (grad u)^T_f . S_f per cell [N]: the part of the viscous
     /// stress a constant viscosity does not see, from the latest U.
     void transposeViscousTerm(std::span<const double> muFace, std::span<Vec3> result);
@@ -108,6 +114,8 @@ private:
     std::vector<double> netMass_, implicitRate_;
     std::span<const double> density_;
     std::span<const Vec3> source_;
+    std::span<const double> relaxRate_;
+    std::span<const Vec3> relaxTarget_;
     linear::SolveStats stats_{};
 };
 

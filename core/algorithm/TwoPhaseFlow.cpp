@@ -21,6 +21,7 @@
 #include "parallel/MeshReduce.hpp"
 #include "registry/Registrar.hpp"
 #include "time/TimeControl.hpp"
+#include "waves/CaseWave.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -94,6 +95,8 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     auto motion = makeCaseMotion(c.dict(), gravity.g);
     if (c.dict().has("bodies")) body_ = std::make_unique<BodyCoupling>(c.dict(), mesh_, *motion);
     grid_ = std::make_unique<GridPlacement>(mesh_, context.store, gravity, std::move(motion), time_.time());
+    wave_ = waves::makeCaseWave(c.dict(), gravity, mesh_);
+    context.store.setWave(wave_.get());
 
     const Dict schemes = c.section("schemes").validated(schemesParameters(), "schemes");
     theta_ = schemes.get<std::string>("time") == "Euler" ? 1.0 : 0.5;
@@ -168,6 +171,10 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
                                                     std::move(solverU), theta_, solvedDirections(mesh_), context.store);
     momentum_->setInertia(rho_.values());
     momentum_->setExplicitSource(transpose_);
+    if (c.dict().has("zones")) {
+        zones_ = std::make_unique<waves::Zones>(c.dict().sub("zones"), mesh_, context.store);
+        momentum_->setRelaxation(zones_->rate(), zones_->target());
+    }
     pressure_ = std::make_unique<PressureCorrector>(pRgh_, *gradient_, *laplacian_, std::move(solverP), nNonOrth,
                                                     pRefCell_, 0.0);
     context.store.addSolveStats("U", momentum_->statsPointer());
@@ -349,6 +356,7 @@ double TwoPhaseFlow::flowPass(int pass) {
     momentum_->keepWeights(keep);
     pressure_->faceAcceleration(inverseRhoFace_, bodyForce_, *reconstruction_, acceleration_);
     momentum_->transposeViscousTerm(muFace_, transpose_);
+    if (zones_) zones_->update(time_.time() + dt, U_.values());
     momentum_->predict(massFlux_, muFace_, acceleration_, dt);
     const auto t2 = Clock::now();
     pressure_->correctBalanced(U_, acceleration_, pressureCoefficient_, inverseRhoFace_, bodyForce_,
@@ -378,6 +386,7 @@ void TwoPhaseFlow::transport(double t, double deltaT) {
     if (body_) body_->accept(*flowView_, t + deltaT);
     const auto t0 = Clock::now();
     alphaEquation_->solve(convectingFlux(), deltaT);
+    if (zones_) zones_->relaxAlpha(alpha_, t + deltaT, deltaT);
     updateProperties();
     updateStaticPressure();
     alphaSeconds_ += seconds(t0, Clock::now());

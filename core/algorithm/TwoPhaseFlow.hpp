@@ -35,6 +35,8 @@
 #include "fields/FieldStore.hpp"
 #include "fvm/FaceReconstruction.hpp"
 #include "motion/MeshMotion.hpp"
+#include "waves/Wave.hpp"
+#include "waves/Zones.hpp"
 
 #include <memory>
 #include <vector>
@@ -108,6 +110,8 @@ private:
     std::unique_ptr<BodyCoupling> body_;         ///< the body the mesh is attached to (bodies)
     std::unique_ptr<GridPlacement> grid_;       ///< where the mesh is: gravity, gh and the grid flux
     std::unique_ptr<body::FlowView> flowView_;  ///< the flow as the body's force models see it
+    std::unique_ptr<waves::Wave> wave_;         ///< the incoming wave (case.json wave), or none
+    std::unique_ptr<waves::Zones> zones_;       ///< absorbing and forcing zones (case.json zones), or none
     double theta_;
     Index pRefCell_;
     double pRefValue_;

@@ -50,6 +50,11 @@ const Gravity& FieldStore::gravity(const std::string& who) const {
     return gravity_;
 }
 
+const waves::Wave& FieldStore::wave(const std::string& who) const {
+    if (!wave_) throw InputError(who + " needs a wave: add a \"wave\" section to case.json ({\"type\": \"airy\", ...})");
+    return *wave_;
+}
+
 const linear::SolveStats& FieldStore::solveStats(const std::string& equation) const {
     const auto it = solves_.find(equation);
     if (it == solves_.end()) missing(solves_, "solved equation", equation);

@@ -17,6 +17,10 @@ namespace numels::motion {
 struct MeshPlacement;
 }
 
+namespace numels::waves {
+class Wave;
+}
+
 namespace numels::fields {
 
 template <class T> class CellField;
@@ -61,6 +65,12 @@ public:
     /// Names of the cell fields, scalar and vector, sorted.
     std::vector<std::string> cellFieldNames() const;
 
+    /// The case's incoming wave (case.json "wave"), set by a mode with
+    /// gravity; `who` names the asker in the error when there is none.
+    void setWave(const waves::Wave* wave) { wave_ = wave; }
+    bool hasWave() const { return wave_ != nullptr; }
+    const waves::Wave& wave(const std::string& who) const;
+
     /// The placement of a mesh that moves (motion/MeshPlacement.hpp), kept
     /// current by the mode: walls move with the grid, inertial vectors turn
     /// into mesh components. Without one the mesh is at rest.
@@ -75,6 +85,7 @@ private:
     Gravity gravity_;
     bool hasGravity_ = false;
     const motion::MeshPlacement* placement_ = nullptr;
+    const waves::Wave* wave_ = nullptr;
 };
 
 }  // namespace numels::fields

@@ -8,10 +8,7 @@
 // water under its hydrostatic pressure.
 //   "farField": {"alpha": "stillWaterAlpha", "p_rgh": {"type": "fixedValue", "value": 0},
 //                "U": "pressureInletOutletVelocity"}
-#include "fields/PatchField.hpp"
-#include "mesh/Patch.hpp"
-
-#include <vector>
+#include "InflowAlpha.hpp"
 
 namespace numels::fields {
 struct Gravity;
@@ -19,20 +16,15 @@ struct Gravity;
 
 namespace numels::boundary {
 
-class StillWaterAlpha : public fields::PatchField<double> {
+class StillWaterAlpha : public InflowAlpha {
 public:
     StillWaterAlpha(const fields::PatchContext& context, const Dict& dict);
     static ParamSpec parameters();
+    /// Each face's fraction below the level, the inflow value.
     void update(double time) override;
-    void evaluate(std::span<const double> cellValues) override;
-    void valueCoeffs(std::span<double> internal, std::span<double> boundary) const override;
-    void gradientCoeffs(std::span<double> internal, std::span<double> boundary) const override;
 
 private:
-    bool inflow(Index i) const { return (*flux_)[patch().start + i] < 0.0; }
     const fields::Gravity& gravity_;
-    const std::vector<double>* flux_;
-    std::vector<double> below_;  ///< each face's fraction below the level
 };
 
 }  // namespace numels::boundary

@@ -101,7 +101,7 @@ numels_error_test(forcesWithoutViscosity "viscosityField: this run has no dynami
                   check ${PROJECT_SOURCE_DIR}/cases/cavity "--set=output.functions=[{\"type\":\"forces\",\"name\":\"lid\",\"patches\":[\"lid\"],\"centreOfRotation\":[0.5,0.5,0.05],\"viscosityField\":\"Mu\"}]")
 numels_error_test(forcesWithoutFlow "pressureField: this run has no pressure field \"p\""
                   check ${base} "--set=output.functions=[{\"type\":\"forces\",\"name\":\"walls\",\"patches\":[\"walls\"],\"centreOfRotation\":[0,0,0]}]")
-numels_error_test(bodiesInTwoPhaseOnly "bodies: bodies are solved by physics.model \"twoPhase\" only so far"
+numels_error_test(bodiesInTwoPhaseOnly "bodies: this section is solved by physics.model \"twoPhase\" only so far \\(the case's is \"alphaTransport\"\\)"
                   check ${base} "--set=bodies=[{\"name\":\"hull\",\"patches\":[\"walls\"],\"centreOfMass\":[0,0,0]}]")
 numels_error_test(bodyMissingKey "bodies\\[0\\]: missing required key \"patches\""
                   check ${base} "--set=bodies=[{\"name\":\"hull\"}]")
@@ -312,3 +312,16 @@ add_test(NAME errors.listLongUnitKeepsItsColumns COMMAND ${expectSuccess}
          "  damping +number +\\(required\\) +N m s/rad +torsional damping c" ${numels} list force torsionalDamper)
 set_tests_properties(errors.listForcesShowsTorsionalAndTimeSeries errors.listTorsionalSpringParameters
                      errors.listTimeSeriesParameters errors.listLongUnitKeepsItsColumns PROPERTIES LABELS "errors;quick")
+
+# Waves and zones (cases/waveTank: 0.4 m of water below still water).
+set(waveTank ${PROJECT_SOURCE_DIR}/cases/waveTank)
+numels_error_test(waveDeeperThanTheDomain "wave.depth: the wave's depth 0.6 m is deeper than the domain: its lowest point is 0.4 m below"
+                  check ${waveTank} --set wave.depth=0.6)
+numels_error_test(wavePeriodAndWavelengthDisagree "period 1.2 s and wavelength 2.51327 m contradict the dispersion relation"
+                  check ${waveTank} --set wave.period=1.2)
+numels_error_test(relaxationZoneOutsideTheMesh "zones.outlet: zone \"outlet\" holds no cell of the mesh"
+                  check ${waveTank} "--set=zones.outlet.from=[30,0,0]" "--set=zones.outlet.to=[31,0,0]")
+numels_error_test(waveInletWithoutAWave "waveAlpha needs a wave: add a \"wave\" section"
+                  check ${PROJECT_SOURCE_DIR}/cases/stillWater --set boundary.walls.alpha=waveAlpha)
+numels_error_test(waveInAModeWithoutAFreeSurface "wave: this section is solved by physics.model \"twoPhase\" only so far"
+                  check ${base} "--set=wave={\"type\":\"airy\",\"height\":0.1,\"period\":1,\"depth\":1}")

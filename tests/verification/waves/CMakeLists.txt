@@ -1,0 +1,2 @@
+numels_add_verification_test(NAME wavesVerification SOURCES WaveTankTest.cpp)
+numels_add_verification_test(NAME wavesLongVerification SOURCES WaveTankLongTest.cpp LABELS long)
