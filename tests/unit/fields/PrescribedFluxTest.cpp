@@ -72,7 +72,9 @@ TEST(PointDisplacement, MovesInteriorPointsAndKeepsBoundaryAndVolume) {
     EXPECT_GT(maxShift, 0.05);
     // Points on the walls (x = 0) stay where they were.
     for (Index p = 0; p < mesh->nPoints(); ++p)
-        if (mesh->points()[p].x() == 0.0) EXPECT_TRUE(moved->points()[p].isApprox(mesh->points()[p]));
+        if (mesh->points()[p].x() == 0.0) {
+            EXPECT_TRUE(moved->points()[p].isApprox(mesh->points()[p]));
+        }
 }
 
 }  // namespace

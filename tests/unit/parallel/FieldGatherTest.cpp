@@ -86,7 +86,9 @@ TEST(FieldGather, ScatterFillsGhostsAndFacesAsTheLocalMeshHasThem) {
     for (Index c = 0; c < local->nCells(); ++c) EXPECT_EQ(s[c], cellValue(local->partition()->globalCell[c]));
     const auto expected = flux(*local);
     for (Index f = 0; f < local->nFaces(); ++f)
-        if (local->partition()->globalFace[f] >= 0) EXPECT_NEAR(phi[f], expected[f], 1e-14) << "face " << f;
+        if (local->partition()->globalFace[f] >= 0) {
+            EXPECT_NEAR(phi[f], expected[f], 1e-14) << "face " << f;
+        }
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // cases/waveTank as the issue sets it (label long): kh = 1, H/lambda = 0.01,
-// 6 wavelengths of tank and a 2-wavelength relaxation zone, on two meshes;
-// the reflection with the zone and without it.
+// 6 wavelengths of tank and a 2-wavelength relaxation zone: the wavelength,
+// the loss along the gauges, the reflection with the zone and without it.
 #include "WaveTankRuns.hpp"
 
 #include <gtest/gtest.h>
@@ -30,6 +30,15 @@ TEST(WaveTankLong, IntermediateDepthWaveKeepsItsWavelengthAndIsAbsorbedAtTheOutl
     EXPECT_LT(std::abs(r.lossPerWavelength), 0.02);
     EXPECT_LT(r.reflection, 0.05);
     EXPECT_LT(std::abs(r.volumeChange), 1e-3);
+}
+
+TEST(WaveTankLong, WithoutTheZoneTheEndWallReflectsTheWave) {
+    // The same tank ending in its wall at 6 wavelengths: the figure the zone is measured against.
+    Tank t;
+    t.zone = 0;
+    const TankResult r = waveTank::runTank(t);
+    print("no zone", t, r);
+    EXPECT_GT(r.reflection, 0.5);
 }
 
 }  // namespace

@@ -58,7 +58,9 @@ struct Tank {
     double endTime() const { return periods > 0 ? periods * period() : reflectionStart() + 4 * period(); }
     std::vector<double> gauges() const {
         std::vector<double> x;
-        for (double xi = firstGauge(); xi <= zoneStart() + 1e-9; xi += 0.25 * wavelength) x.push_back(xi);
+        // To the zone's start, but not on the end wall of a tank without a zone.
+        const double last = zone > 0 ? zoneStart() + 1e-9 : zoneStart() - 0.1 * wavelength;
+        for (double xi = firstGauge(); xi <= last; xi += 0.25 * wavelength) x.push_back(xi);
         return x;
     }
 };

@@ -55,7 +55,9 @@ TEST(WaveTank, SteepStokesWaveRunsIntoAVerticalDampingZone) {
     EXPECT_NEAR(r.wavelengthRatio, 1.0, 0.02);
     // Before the zone (at its start the partial reflection stands: 1.12).
     for (std::size_t j = 0; j < r.x.size(); ++j)
-        if (r.x[j] < t.zoneStart() - 0.1 * t.wavelength) EXPECT_NEAR(r.amplitude[j] / (0.5 * t.height), 1.0, 0.08);
+        if (r.x[j] < t.zoneStart() - 0.1 * t.wavelength) {
+            EXPECT_NEAR(r.amplitude[j] / (0.5 * t.height), 1.0, 0.08);
+        }
     // Damping w alone takes no water out: the waves' mass transport through
     // the inlet fills the closed tank (+2.1 % in ten periods), as it would a
     // flume without a return flow.
