@@ -10,3 +10,5 @@ add_library(numels_testAbiMismatch SHARED plugins/AbiMismatch.cpp)
 target_link_libraries(numels_testAbiMismatch PRIVATE numels_core)
 set_target_properties(numels_testAbiMismatch PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${test_plugin_dir})
 target_compile_definitions(registryTests PRIVATE NUMELS_TEST_PLUGIN_DIR="${test_plugin_dir}")
+# The InputError message helper the dictionary tests use too.
+target_include_directories(registryTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/dictionary)

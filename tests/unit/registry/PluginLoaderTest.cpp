@@ -6,7 +6,7 @@
 #include "registry/Catalogue.hpp"
 #include "registry/PluginManifest.hpp"
 
-#include "RegistryTestSupport.hpp"
+#include "DictTestSupport.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #include "registry/Registrar.hpp"
 #include "registry/RegistryImpl.hpp"
 
-#include "RegistryTestSupport.hpp"
+#include "DictTestSupport.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
