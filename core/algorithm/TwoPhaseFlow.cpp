@@ -148,9 +148,12 @@ TwoPhaseFlow::TwoPhaseFlow(const SolverModeContext& context, const Dict& physics
     // The initial flux: the interpolated initial velocity.
     U_.updateBoundary(time_.time());
     fvm::velocityFlux(mesh_, U_, flux_);
-    // Walls that already move at the start (a sine from zero phase, OpenFOAM's
-    // SDA, a tow at its speed) in fluid at rest: the flux is made to match them.
-    if (grid_->moving()) pressure_->projectFlux(context.store, flux_);
+    // Made divergence-free against the walls: walls that already move at the
+    // start (a sine from zero phase, OpenFOAM's SDA, a tow at its speed) in
+    // fluid at rest, or a uniform stream started past a fixed hull, whose
+    // sloping walls it would cross; the first step's old flux would else
+    // carry the mismatch into alpha (1e-3 above 1 beside the Wigley hull).
+    pressure_->projectFlux(context.store, flux_);
     updateRelativeFlux();
     updateProperties();
     refreshViscosity(false);

@@ -2,6 +2,7 @@
 
 #include "Help.hpp"
 #include "ListCommand.hpp"
+#include "MeshCommand.hpp"
 #include "RunCommand.hpp"
 
 #include "InputError.hpp"
@@ -26,6 +27,8 @@ constexpr const char* usage =
     "  numels check CASE [--set KEY=VALUE]... [--ranks N]\n"
     "                                          read and validate everything, print mesh quality; solve nothing;\n"
     "                                          --ranks N also shows the decomposition for N ranks\n"
+    "  numels mesh CASE [--set KEY=VALUE]...   build the mesh, print its quality, write it (VTU) and its\n"
+    "                                          walls (STL) to CASE/output/mesh; solve nothing\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
     "  numels list SECTION                     a section's keys (case, time, output, physics, schemes, solvers)\n"
     "  numels COMMAND --help                   a command's options and exit status\n"
@@ -115,9 +118,13 @@ int dispatch(int argc, char** argv) {
 
     if (command == "list") return listCommand(args, std::cout);
     if (command == "check") return checkCommand(parseCaseArguments(args, command), loader);
+    if (command == "mesh") return meshCommand(parseCaseArguments(args, command), loader);
     if (command == "run") {
         CaseArguments a = parseCaseArguments(args, command);
-        for (int i = 0; i < argc; ++i) a.commandLine += (i ? " " : "") + std::string(argv[i]);
+        for (int i = 0; i < argc; ++i) {
+            if (i > 0) a.commandLine += ' ';
+            a.commandLine += argv[i];
+        }
         return runCommand(a, loader);
     }
     throw InputError("unknown command \"" + command + "\"\n" + usage);

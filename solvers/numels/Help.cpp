@@ -48,6 +48,20 @@ constexpr const char* checkHelp =
     "  2  bad input (case.json, --set, the mesh, a plugin): one message on stderr\n"
     "  (3, a run that stopped, comes only from numels run)\n";
 
+constexpr const char* meshHelp =
+    "usage: numels mesh CASE [--set KEY=VALUE]...\n"
+    "Build the case's mesh, print its quality (as numels check) and write it without solving:\n"
+    "  CASE/output/mesh/mesh.vtu     the cells, with their volume and largest face\n"
+    "                                non-orthogonality [deg], for ParaView\n"
+    "  CASE/output/mesh/PATCH.stl    every wall patch as a surface (a hull), normals\n"
+    "                                out of the body\n"
+    "options:\n"
+    "%SET%"
+    "  --help            this text\n"
+    "exit status:\n"
+    "  0  written\n"
+    "  2  bad input (case.json, --set, the mesh): one message on stderr\n";
+
 constexpr const char* listHelp =
     "usage: numels list [FAMILY [NAME]]\n"
     "List the plugins that are loaded (the built-in folder, then NUMELS_PLUGIN_PATH):\n"
@@ -83,6 +97,7 @@ std::string versionText() {
 std::string commandHelp(const std::string& command) {
     if (command == "run") return withSetOption(runHelp);
     if (command == "check") return withSetOption(checkHelp);
+    if (command == "mesh") return withSetOption(meshHelp);
     if (command == "list") return listHelp;
     return "";
 }

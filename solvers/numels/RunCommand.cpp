@@ -23,6 +23,9 @@ namespace numels::cli {
 
 namespace {
 
+
+}  // namespace
+
 std::unique_ptr<mesh::PolyMesh> checkedMesh(const algorithm::Case& c, bool print) {
     checkBeforeMesh(c);  // a typo must not wait for a large mesh
     auto mesh = c.buildMesh();
@@ -35,8 +38,6 @@ std::unique_ptr<mesh::PolyMesh> checkedMesh(const algorithm::Case& c, bool print
     }
     return mesh;
 }
-
-}  // namespace
 
 int checkCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     const algorithm::Case c(args.casePath, args.overrides, loader);

@@ -1,0 +1,45 @@
+#pragma once
+// Plugin family `hullForm`: the shape of one hull for the `hull` mesh source
+// ("mesh": {"type": "hull", "hull": {"form": {"type": "wigley", ...}}}).
+//
+// A form is given by its half sections. Hull axes: x forward, from the stern
+// (x = -length/2) to the bow (x = +length/2), y to port (the half y >= 0 is
+// described), z up, z = 0 the design waterline. At station x the section's
+// contour runs from the keel up the side, parametrised by the contour
+// coordinate s: s = z on the side, and below the part of the contour that is
+// meshed in horizontal layers s keeps falling by the arc length travelled
+// towards the keel (so a flat bottom still has a coordinate). s runs from
+// keelCoordinate() up; above the hull's sheer the side is continued
+// vertically, as the mesh's hull runs up through the domain top. The
+// sections at both ends have no breadth (a stem and a stern post).
+#include "Export.hpp"
+#include "Types.hpp"
+#include "dictionary/Dict.hpp"
+#include "registry/Registry.hpp"
+
+#include <string_view>
+
+namespace numels::mesh {
+
+struct HullFormContext {};
+
+class NUMELS_API HullForm {
+public:
+    using Context = HullFormContext;
+    static constexpr std::string_view family = "hullForm";
+    static constexpr std::string_view familyDescription = "the shape of a hull the hull mesher grids (mesh.hull.form)";
+    virtual ~HullForm() = default;
+
+    virtual double length() const = 0;  ///< [m], stern to bow
+    virtual double beam() const = 0;    ///< [m], greatest breadth at the waterline
+    virtual double draft() const = 0;   ///< [m], keel below the design waterline
+    /// The contour coordinate of the keel (s at the bottom of every section).
+    virtual double keelCoordinate() const = 0;
+    /// The point (y, z) of the section at station x with contour coordinate s
+    /// (s >= keelCoordinate()); stations beyond the ends take the end section.
+    virtual Eigen::Vector2d section(double x, double s) const = 0;
+};
+
+}  // namespace numels::mesh
+
+extern template class numels::registry::Registry<numels::mesh::HullForm>;

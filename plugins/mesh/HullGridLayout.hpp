@@ -1,0 +1,55 @@
+#pragma once
+// Where the hull mesher's grid lines go (the numbers; HullMesh makes the points).
+//
+// The grid is one structured block swept along the hull: i runs along x
+// (stations from the outlet behind the stern to the inlet ahead of the
+// bow), k up each section's inner boundary (the symmetry plane y = 0 from
+// the bottom to the keel, then the hull's contour from the keel up the side
+// to the domain top), j out from there to the side. In a section this is an
+// H-grid: every line runs from its inner node to the node at the same
+// height on the side, so the grid is in horizontal layers where the free
+// surface is. A line leaves the hull along the hull's normal and bends to
+// the horizontal within a few node spacings (HullMesh). Beyond the bow and
+// the stern the contour has no breadth: it lies on the symmetry plane.
+#include "Types.hpp"
+
+#include <vector>
+
+namespace numels::mesh {
+
+struct HullGridSizes {
+    double length = 0, draft = 0, halfBeam = 0;  ///< of the hull [m]
+    double ahead = 0, behind = 0, side = 0, depth = 0, air = 0;  ///< domain [m] from the bow, stern, centre plane, waterline
+    Index cellsAlongHull = 0;
+    double bandHeight = 0;       ///< half-height of the layered band about z = 0 [m]
+    Index bandCells = 0;         ///< cells across the band's height
+    double firstCellHeight = 0;  ///< wall-normal [m], at the waterline amidships
+    double growth = 0;           ///< largest ratio of neighbouring cell sizes
+    double nearCellSize = 0;     ///< cell size held within refinedWidth of the hull [m]
+    double refinedWidth = 0;     ///< [m]
+    double farCellSize = 0;      ///< [m]
+    double keelSlope = 0;        ///< how steeply the lines from the keel descend to the side (tan of the angle)
+};
+
+struct HullGridLayout {
+    std::vector<double> x;      ///< stations, increasing; the hull's ends are stations
+    Index sternStation = 0, bowStation = 0;
+    /// Inner nodes below the keel, as fractions of the way from the bottom
+    /// (0) up to the keel (1); the last is the keel, the contour's first node.
+    std::vector<double> belowKeel;
+    std::vector<double> s;      ///< contour coordinates, keel to domain top
+    Index bandFrom = 0;         ///< s[bandFrom] is the band's lower edge
+    std::vector<double> eta;    ///< 0 at the inner boundary to 1 at the side
+    std::vector<double> sideZ;  ///< height on the side of every inner node's line (below keel, then contour)
+    double ySide = 0, zBottom = 0, zTop = 0;
+
+    /// Cells along the inner boundary: below the keel, then the contour (their
+    /// nodes share the keel); the nodes are numbered 0 .. nInner().
+    Index nInner() const { return static_cast<Index>(belowKeel.size() + s.size()) - 2; }
+    /// The first contour node among the inner nodes (the keel).
+    Index keelNode() const { return static_cast<Index>(belowKeel.size()) - 1; }
+
+    HullGridLayout(const HullGridSizes& sizes, double keelCoordinate);
+};
+
+}  // namespace numels::mesh

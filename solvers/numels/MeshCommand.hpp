@@ -1,0 +1,12 @@
+#pragma once
+// `numels mesh`: build a case's mesh, print its quality and write it for
+// inspection without solving: CASE/output/mesh/mesh.vtu (with each cell's
+// volume and largest face non-orthogonality) and one STL surface a wall
+// patch (a hull's surface, for a viewer or another mesher).
+#include "RunCommand.hpp"
+
+namespace numels::cli {
+
+int meshCommand(const CaseArguments& args, registry::PluginLoader& loader);
+
+}  // namespace numels::cli

@@ -1,0 +1,1 @@
+numels_add_verification_test(NAME hullsVerification SOURCES WigleyTest.cpp)
