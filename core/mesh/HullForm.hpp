@@ -10,13 +10,18 @@
 // meshed in horizontal layers s keeps falling by the arc length travelled
 // towards the keel (so a flat bottom still has a coordinate). s runs from
 // keelCoordinate() up; above the hull's sheer the side is continued
-// vertically, as the mesh's hull runs up through the domain top. The
-// sections at both ends have no breadth (a stem and a stern post).
+// vertically, as the mesh's hull runs up through the domain top. An end of
+// the hull is pointed (its section has no breadth: a stem, a stern post) or
+// a transom (a flat end: the section there, carried beyond it, is the face
+// a block behind it meets); below its chine coordinate the contour is the
+// bottom, above it the side.
 #include "Export.hpp"
 #include "Types.hpp"
 #include "dictionary/Dict.hpp"
 #include "registry/Registry.hpp"
 
+#include <limits>
+#include <vector>
 #include <string_view>
 
 namespace numels::mesh {
@@ -38,6 +43,18 @@ public:
     /// The point (y, z) of the section at station x with contour coordinate s
     /// (s >= keelCoordinate()); stations beyond the ends take the end section.
     virtual Eigen::Vector2d section(double x, double s) const = 0;
+    /// The deck's height above the waterline [m] (infinite for a form drawn
+    /// without one): the domain top must not be above it.
+    virtual double freeboard() const { return std::numeric_limits<double>::infinity(); }
+    /// A flat end at the stern (x = -length/2) and at the bow, rather than a pointed one.
+    virtual bool transomStern() const { return false; }
+    virtual bool transomBow() const { return false; }
+    /// The contour coordinate where the bottom meets the side (a chine, or
+    /// the middle of a rounded bilge); what a transom's section is split at.
+    virtual double chineCoordinate() const { return keelCoordinate(); }
+    /// Contour coordinates that must be grid nodes, where the contour turns
+    /// a corner or changes curvature (a chine; the two ends of a bilge).
+    virtual std::vector<double> knuckles() const { return {}; }
 };
 
 }  // namespace numels::mesh

@@ -4,6 +4,7 @@
 #include "HullGridLayout.hpp"
 #include "InputError.hpp"
 #include "PointBlock.hpp"
+#include "TransomBlock.hpp"
 #include "mesh/MeshQuality.hpp"
 #include "registry/Registrar.hpp"
 
@@ -43,12 +44,14 @@ struct SectionStart {
     std::vector<Eigen::Vector2d> node, direction;
 };
 
-// Tuned on the Wigley hull (non-orthogonality 45 degrees at most, where
-// 3 passes and no keel slope gave 65): the directions smoothed in 8 passes,
-// each line bent within 2 node spacings, and the line from the keel aimed
-// at 0.7 of the angle of the hull's normal below the horizontal.
+// Tuned on the Wigley hull's H-grid (non-orthogonality 45 degrees at most,
+// where 3 passes and no keel slope gave 65; bends of 4 spacings gave 51,
+// of 8 crossed lines) and the barge's C-grid (48 at refinement 1 and 61 at
+// 2 with bends of 8 spacings, 64 with 2): the directions smoothed in 8
+// passes, and the H-grid's line from the keel aimed at 0.7 of the angle of
+// the hull's normal below the horizontal.
 constexpr int normalSmoothingPasses = 8;
-constexpr double bendGaps = 2.0;
+double bendGaps(SectionGrid grid) { return grid == SectionGrid::hGrid ? 2.0 : 8.0; }
 constexpr double keelSlopeShare = 0.7;
 
 SectionStart sectionStart(const HullForm& form, const HullGridLayout& layout, double x) {
@@ -66,6 +69,8 @@ SectionStart sectionStart(const HullForm& form, const HullGridLayout& layout, do
         start.direction[k] = k - keel < layout.bandFrom ? contourNormal(form, x, layout.s, k - keel)
                                                         : Eigen::Vector2d(1.0, 0.0);
     }
+    // A C-grid's first line runs down the symmetry plane from the keel.
+    if (layout.grid == SectionGrid::cGrid) start.direction[0] = {0.0, -1.0};
     for (int pass = 0; pass < normalSmoothingPasses; ++pass) {
         std::vector<Eigen::Vector2d> smoothed = start.direction;
         for (Index k = 1; k < keel + layout.bandFrom; ++k)
@@ -164,6 +169,18 @@ HullMesh::HullMesh(const MeshSourceContext&, const Dict& dict) : where_(dict.whe
         domain.fail("the domain top (" + metres(air_ * L) + " above the waterline) is inside the band (±" +
                         metres(bandHeight_) + "): raise air or lower bandHeight",
                     "air");
+    if (air_ * L > form_->freeboard())
+        domain.fail("the domain top (" + metres(air_ * L) + " above the waterline) is above the deck (" +
+                        metres(form_->freeboard()) + "); the hull's sides must run through the top: lower air",
+                    "air");
+    {
+        // The layers need the hull's side through the band (s = z there).
+        const Eigen::Vector2d edge = form_->section(0.0, -bandHeight_);
+        if (std::abs(edge.y() + bandHeight_) > 1e-9 * L)
+            dict.fail("the band's lower edge (" + metres(-bandHeight_) + ") is below the hull's side (in its bilge "
+                          "or below its chine); lower bandHeight",
+                      "bandHeight");
+    }
     if (depth_ * L <= 1.25 * T)
         domain.fail("the bottom (" + metres(depth_ * L) + " below the waterline) leaves no room under the keel (draft " +
                         metres(T) + "); the hull does not fit in the domain: raise depth",
@@ -205,7 +222,13 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
     // The line from the keel descends towards the hull's normal there amidships.
     const Eigen::Vector2d keelNormal = contourNormal(*form_, 0.0, {form_->keelCoordinate(), 0.0}, 0);
     sizes.keelSlope = std::tan(keelSlopeShare * std::atan2(-keelNormal.y(), keelNormal.x()));
-    const HullGridLayout layout(sizes, form_->keelCoordinate());
+    // One cell between knuckles (a bilge's two halves as two chords) however
+    // fine the grid: finer, the corner of the block behind a transom lies on
+    // the arc, nearly straight, and its cells pass 60 degrees (70 at
+    // refinement 1 with 4 cells a half).
+    sizes.cellsBetweenKnuckles = 1;
+    sizes.grid = form_->transomStern() || form_->transomBow() ? SectionGrid::cGrid : SectionGrid::hGrid;
+    const HullGridLayout layout(sizes, form_->keelCoordinate(), form_->knuckles());
 
     const Index ni = static_cast<Index>(layout.x.size()) - 1, nj = static_cast<Index>(layout.eta.size()) - 1,
                 nk = layout.nInner();
@@ -217,12 +240,12 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
             // The line leaves its node along the start direction and bends to
             // its node on the side within a few spacings of the neighbours,
             // so its sideways excursion stays within half of one.
-            const Eigen::Vector2d c = start.node[k], o(layout.ySide, layout.sideZ[k]), d = start.direction[k];
+            const Eigen::Vector2d c = start.node[k], o = layout.outer[k], d = start.direction[k];
             const double span = (o - c).norm();
             const double gap = std::min(k > 0 ? (c - start.node[k - 1]).norm() : span,
                                         k < nk ? (start.node[k + 1] - c).norm() : span);
             const double turn = std::abs(d.x() * (o - c).y() - d.y() * (o - c).x()) / span;  // sine of the angle
-            const double bend = std::min(span, bendGaps * gap / std::max(turn, 1e-6));
+            const double bend = std::min(span, bendGaps(layout.grid) * gap / std::max(turn, 1e-6));
             for (Index j = 0; j <= nj; ++j) {
                 const double e = layout.eta[j];
                 const double b = std::min(1.0, e * span / bend);  // 0 .. 1 over the bend length
@@ -232,20 +255,37 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
             }
         }
     }
+    // Beyond a transom the contour's faces meet the block that fills the
+    // section there; beyond a pointed end they lie on the symmetry plane.
     const Index keel = layout.keelNode();
     for (Index k = 0; k < nk; ++k)
         for (Index i = 0; i < ni; ++i) {
             const Index f = i + ni * k;
-            const bool onHull = k >= keel && i >= layout.sternStation && i < layout.bowStation;
-            block.setFacePatch(contourSide, f, onHull ? hullPatch_ : "symmetry");
-            block.setFacePatch(outerSide, f, "side");
+            const bool aftOfStern = i < layout.sternStation, foreOfBow = i >= layout.bowStation;
+            std::string inner = k >= keel ? hullPatch_ : "symmetry";
+            if (aftOfStern || foreOfBow)
+                inner = (aftOfStern ? form_->transomStern() : form_->transomBow()) && k >= keel ? "" : "symmetry";
+            block.setFacePatch(contourSide, f, inner);
+            block.setFacePatch(outerSide, f, k < layout.bottomFaces ? "bottom" : "side");
         }
-    for (Index f = 0; f < block.nSideFaces(bottomSide); ++f) block.setFacePatch(bottomSide, f, "bottom");
+    const std::string underKeel = layout.grid == SectionGrid::hGrid ? "bottom" : "symmetry";
+    for (Index f = 0; f < block.nSideFaces(bottomSide); ++f) block.setFacePatch(bottomSide, f, underKeel);
     for (Index f = 0; f < block.nSideFaces(topSide); ++f) block.setFacePatch(topSide, f, "top");
     for (Index f = 0; f < block.nSideFaces(aft); ++f) block.setFacePatch(aft, f, "outlet");
     for (Index f = 0; f < block.nSideFaces(fore); ++f) block.setFacePatch(fore, f, "inlet");
 
-    auto mesh = assembleBlocks({&block}, {{hullPatch_, PatchType::wall},
+    std::vector<const StructuredBlock*> blocks{&block};
+    std::vector<PointBlock> transoms;
+    transoms.reserve(2);
+    if (form_->transomStern())
+        transoms.push_back(transomBlock(*form_, layout, 0, layout.sternStation, layout.sternStation, hullPatch_,
+                                        "outlet", where_ + " (the block behind the stern's transom)"));
+    if (form_->transomBow())
+        transoms.push_back(transomBlock(*form_, layout, layout.bowStation, ni, layout.bowStation, hullPatch_,
+                                        "inlet", where_ + " (the block ahead of the bow's transom)"));
+    for (const auto& t : transoms) blocks.push_back(&t);
+
+    auto mesh = assembleBlocks(blocks, {{hullPatch_, PatchType::wall},
                                           {"inlet", PatchType::patch},
                                           {"outlet", PatchType::patch},
                                           {"side", PatchType::patch},

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <sstream>
 
 namespace numels::mesh::test {
@@ -153,6 +154,71 @@ TEST(HullMesh, RefusesAFirstCellLargerThanTheBandItSitsIn) {
 TEST(HullMesh, RefusesABandReachingTheKeel) {
     const auto message = inputErrorOf([] { meshFromJson(wigleyMesh(1.0, R"(, "bandHeight": 0.3)")); });
     EXPECT_NE(message.find("reaches the keel"), std::string::npos) << message;
+}
+
+std::string bargeMesh(double refinement, double bilgeRadius, const std::string& extraKeys = "") {
+    std::ostringstream json;
+    json << R"({"type": "hull", "hull": {"form": {"type": "barge", "length": 4, "beam": 1, "draft": 0.2, "depth": 0.5,
+                                                  "bilgeRadius": )"
+         << bilgeRadius << R"(}},
+      "domain": {"ahead": 0.5, "behind": 1.0, "side": 0.75, "depth": 0.75, "air": 0.06},
+      "bandHeight": 0.06, "bandCells": 10, "firstCellHeight": 0.002, "refinement": )"
+         << refinement << extraKeys << "}";
+    return json.str();
+}
+
+TEST(HullMesh, SharpBargeGridHasTheBoxsExactHydrostatics) {
+    // Flat faces only: the grid, the blocks behind and ahead of its transoms
+    // and the hydrostatics are exact to round-off.
+    const double L = 4, B = 1, T = 0.2;
+    const auto mesh = meshFromJson(bargeMesh(0.5, 0.0));
+    const auto h = uprightHydrostatics(*mesh, "hull");
+    EXPECT_NEAR(h.volume, L * B * T, 1e-12);
+    EXPECT_NEAR(h.keelToBuoyancy, T / 2, 1e-12);
+    EXPECT_NEAR(h.waterplaneArea, L * B, 1e-12);
+    EXPECT_NEAR(h.transverseMetacentricRadius, B * B / (12 * T), 1e-12);
+    EXPECT_NEAR(h.longitudinalMetacentricRadius, L * L / (12 * T), 1e-10);
+    EXPECT_NEAR(h.wettedArea, L * (B + 2 * T) + 2 * B * T, 1e-12);  // bottom, sides, the two transoms
+    double total = 0;
+    for (double v : mesh->geometry().V) total += v;
+    const double air = 0.06 * L, box = 10.0 * 3.0 * (3.0 + air);
+    EXPECT_NEAR(total, box - 0.5 * L * B * (T + air), 1e-9 * box);
+    EXPECT_TRUE(checkQuality(*mesh).errors.empty());
+}
+
+TEST(HullMesh, RoundBilgeBargeIsWithinItsBilgeChordsOfTheExactVolume) {
+    // The bilge's quarter circle is two chords at every refinement (HullMesh.cpp
+    // says why): the volume falls short by the two circular segments a side,
+    // R^2 (theta - sin theta) / 2 each with theta = pi/4, to round-off.
+    const double L = 4, B = 1, T = 0.2, R = 0.05;
+    const double theta = std::numbers::pi / 4;
+    const double exact = L * (B * T - (4 - std::numbers::pi) * R * R / 2);
+    const double chords = L * 2 * 2 * R * R * (theta - std::sin(theta)) / 2;
+    for (double refinement : {0.35, 1.0}) {
+        const auto mesh = meshFromJson(bargeMesh(refinement, R));
+        EXPECT_NEAR(uprightHydrostatics(*mesh, "hull").volume, exact - chords, 1e-12) << "refinement " << refinement;
+        const auto q = checkQuality(*mesh);
+        EXPECT_TRUE(q.errors.empty());
+        EXPECT_LT(q.maxNonOrthogonality, 50.0) << "refinement " << refinement;
+    }
+}
+
+TEST(HullMesh, RefusesADomainTopAboveTheDeck) {
+    const auto message = inputErrorOf([] { meshFromJson(bargeMesh(1.0, 0.05, R"(, "domain": {"air": 0.1})")); });
+    EXPECT_NE(message.find("above the deck"), std::string::npos) << message;
+}
+
+TEST(HullMesh, RefusesABandBelowTheBargesSide) {
+    const auto message = inputErrorOf([] { meshFromJson(bargeMesh(1.0, 0.05, R"(, "bandHeight": 0.18)")); });
+    EXPECT_NE(message.find("below the hull's side"), std::string::npos) << message;
+}
+
+TEST(HullMesh, RefusesADraftAboveTheDeck) {
+    const auto message = inputErrorOf([] {
+        meshFromJson(R"({"type": "hull", "hull": {"form": {"type": "barge", "length": 4, "beam": 1, "draft": 0.6,
+                                                            "depth": 0.5}}})");
+    });
+    EXPECT_NE(message.find("is not below the deck"), std::string::npos) << message;
 }
 
 // A box hull, 1 m long, 0.4 m wide, through the top of a half domain and
