@@ -46,6 +46,9 @@ public:
     /// The deck's height above the waterline [m] (infinite for a form drawn
     /// without one): the domain top must not be above it.
     virtual double freeboard() const { return std::numeric_limits<double>::infinity(); }
+    /// A flat bottom (a barge's): the mesher runs the bottom's grid lines down
+    /// to the domain bottom (a C-grid) instead of out to the side.
+    virtual bool flatBottom() const { return false; }
     /// A flat end at the stern (x = -length/2) and at the bow, rather than a pointed one.
     virtual bool transomStern() const { return false; }
     virtual bool transomBow() const { return false; }

@@ -9,13 +9,8 @@
 namespace numels::boundary {
 
 template <class T>
-Symmetry<T>::Symmetry(const fields::PatchContext& context, const Dict& dict)
-    : fields::PatchField<T>(context), cellValues_(this->size(), zeroValue<T>()) {
-    // A moving plane carries the fluid's normal velocity along (u.n = u_grid.n); not built yet.
-    if (std::is_same_v<T, Vec3> && context.fields.placement().moving)
-        dict.fail("a slip or symmetry velocity on a moving mesh is not supported yet (its normal velocity would "
-                  "have to follow the grid's); use noSlip on the walls of a moving mesh");
-}
+Symmetry<T>::Symmetry(const fields::PatchContext& context, const Dict&)
+    : fields::PatchField<T>(context), cellValues_(this->size(), zeroValue<T>()), store_(context.fields) {}
 
 template <class T> Vec3 Symmetry<T>::normal(Index i) const {
     const Index f = this->patch().start + i;
@@ -29,8 +24,14 @@ template <class T> void Symmetry<T>::evaluate(std::span<const T> cellValues) {
         if constexpr (std::is_same_v<T, double>) {
             this->values_[i] = vP;
         } else {
+            // On a moving mesh the plane carries the fluid's normal velocity
+            // along: u.n = u_grid.n, no flux relative to the grid.
             const Vec3 n = normal(i);
-            this->values_[i] = vP - vP.dot(n) * n;
+            const auto& placement = store_.placement();
+            const double along =
+                placement.moving ? placement.gridVelocity(this->mesh().geometry().Cf[this->patch().start + i]).dot(n)
+                                 : 0.0;
+            this->values_[i] = vP - (vP.dot(n) - along) * n;
         }
     }
 }

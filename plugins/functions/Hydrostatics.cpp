@@ -3,12 +3,15 @@
 #include "OwnedFaces.hpp"
 #include "fields/FieldStore.hpp"
 #include "fields/PatchSelection.hpp"
+#include "io/AtomicFile.hpp"
+#include "mesh/FloatingEquilibrium.hpp"
 #include "mesh/Hydrostatics.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "motion/MeshPlacement.hpp"
 #include "registry/Registrar.hpp"
 
 #include <cmath>
+#include <iomanip>
 
 namespace numels::functions {
 
@@ -39,7 +42,11 @@ ParamSpec Hydrostatics::parameters() {
         .optional("mirror", ParamType::boolean, "",
                   "mirror the hull about y = 0 (default: when the mesh's symmetry patches lie on y = 0, "
                   "as the hull mesher's half domain)")
-        .optional("centreOfGravity", ParamType::vector, "m", "G in mesh coordinates: adds GM_T and GM_L");
+        .optional("centreOfGravity", ParamType::vector, "m", "G in mesh coordinates: adds GM_T and GM_L")
+        .optional("mass", ParamType::number, "kg",
+                  "the whole hull's mass (with centreOfGravity and rho; a mirrored half hull's is twice the body's "
+                  "of a half domain): its free-floating position, once, in output/<name>/equilibrium.csv")
+        .optional("rho", ParamType::number, "kg/m3", "the water's density, for the floating position");
     return s;
 }
 
@@ -50,7 +57,31 @@ Hydrostatics::Hydrostatics(const algorithm::FunctionContext& context, const Dict
       file_(context.outputDir / "history" / (dict.get<std::string>("name") + ".csv")),
       resumeAfter_(context.resumeAfter) {
     if (dict.has("centreOfGravity")) centreOfGravity_ = dict.get<Vec3>("centreOfGravity");
+    if (dict.has("mass")) {
+        if (!centreOfGravity_ || !dict.has("rho"))
+            dict.fail("a mass needs \"centreOfGravity\" and \"rho\" (the water's density) beside it, "
+                      "for the floating position",
+                      "mass");
+        mass_ = dict.get<double>("mass");
+        rho_ = dict.get<double>("rho");
+        if (!(rho_ > 0)) dict.fail("expected a positive density, found " + Dict::show(dict.json().at("rho")), "rho");
+        equilibriumFile_ = context.outputDir / dict.get<std::string>("name") / "equilibrium.csv";
+    }
     store_.gravity("the hydrostatics function (it needs the still-water level)");
+}
+
+void Hydrostatics::writeEquilibrium() const {
+    const auto eq = mesh::floatingEquilibrium(mesh_, patches_, mirror_, *mass_, *centreOfGravity_, rho_);
+    if (!mesh_.communicator().master()) return;
+    std::filesystem::create_directories(equilibriumFile_.parent_path());
+    io::AtomicFile out(equilibriumFile_);
+    auto& s = out.stream();
+    s << std::setprecision(12);
+    s << "mass [kg],sinkage [m],trim [deg],heel [deg],volume [m3],xB [m],yB [m],zB [m],iterations\n";
+    const Vec3& B = eq.hydrostatics.centreOfBuoyancy;
+    s << *mass_ << ',' << eq.sinkage << ',' << eq.trimDegrees << ',' << eq.heelDegrees << ','
+      << eq.hydrostatics.volume << ',' << B.x() << ',' << B.y() << ',' << B.z() << ',' << eq.iterations << '\n';
+    out.commit();
 }
 
 void Hydrostatics::execute(double time, bool) {
@@ -64,6 +95,7 @@ void Hydrostatics::execute(double time, bool) {
     const auto h = mesh::hullHydrostatics(mesh_, patches_, plane, mirror_);
 
     if (!history_) {
+        if (mass_) writeEquilibrium();
         std::vector<std::string> columns{"t [s]",         "volume [m3]",          "xB [m]",      "yB [m]",
                                          "zB [m]",        "wetted area [m2]",     "waterplane area [m2]",
                                          "xF [m]",        "yF [m]",               "KB [m]",      "BMt [m]",

@@ -21,6 +21,7 @@ public:
     double freeboard() const override { return depth_ - draft_; }
     double keelCoordinate() const override;
     Eigen::Vector2d section(double x, double s) const override;
+    bool flatBottom() const override { return true; }
     bool transomStern() const override { return true; }
     bool transomBow() const override { return true; }
     double chineCoordinate() const override;

@@ -8,7 +8,7 @@
 //   H-grid (deep, narrow hulls with pointed ends: wigley): the inner
 //     boundary is the symmetry plane y = 0 from the bottom to the keel, then
 //     the contour up to the domain top; every line ends on the side.
-//   C-grid (wide hulls with flat or V bottoms: barge): the inner boundary is
+//   C-grid (flat-bottomed hulls: barge): the inner boundary is
 //     the contour alone; the line from the keel runs down the symmetry
 //     plane, the bottom's lines end on the domain bottom, the side's on the
 //     side, the domain's bottom corner on a node.

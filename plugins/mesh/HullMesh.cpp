@@ -3,6 +3,7 @@
 #include "BlockAssembly.hpp"
 #include "HullGridLayout.hpp"
 #include "InputError.hpp"
+#include "MirroredBlock.hpp"
 #include "PointBlock.hpp"
 #include "TransomBlock.hpp"
 #include "mesh/MeshQuality.hpp"
@@ -105,6 +106,9 @@ ParamSpec HullMesh::parameters() {
         .optional("refinement", ParamType::number, 1.0, "",
                   "factor on every cell count (2: twice as fine in each direction), the first cell excepted; "
                   "cases/wigley has 22 600 cells at 0.35 and 95 900 at 1, the reference paper's half-domain size")
+        .optional("halfDomain", ParamType::boolean, true, "",
+                  "the half y >= 0 with a symmetry plane at y = 0 (false: the full domain, twice the cells, for "
+                  "heel, sway, yaw and manoeuvres)")
         .optional("maxNonOrthogonality", ParamType::number, 65.0, "degree",
                   "the grid is refused past this (the Wigley hull's grids reach 45)");
     return spec;
@@ -158,6 +162,7 @@ HullMesh::HullMesh(const MeshSourceContext&, const Dict& dict) : where_(dict.whe
     if (!(growth_ > 1.0 && growth_ <= 2.0))
         dict.fail("expected a ratio above 1 and at most 2, found " + Dict::show(dict.json().at("growth")), "growth");
     maxNonOrthogonality_ = dict.get<double>("maxNonOrthogonality");
+    halfDomain_ = dict.get<bool>("halfDomain");
 
     // The hull must fit, and the layers must fit where they go.
     const double T = form_->draft(), halfBeam = 0.5 * form_->beam();
@@ -173,8 +178,8 @@ HullMesh::HullMesh(const MeshSourceContext&, const Dict& dict) : where_(dict.whe
         domain.fail("the domain top (" + metres(air_ * L) + " above the waterline) is above the deck (" +
                         metres(form_->freeboard()) + "); the hull's sides must run through the top: lower air",
                     "air");
-    {
-        // The layers need the hull's side through the band (s = z there).
+    if (form_->flatBottom()) {
+        // A C-grid's layers need the hull's side through the band (s = z there).
         const Eigen::Vector2d edge = form_->section(0.0, -bandHeight_);
         if (std::abs(edge.y() + bandHeight_) > 1e-9 * L)
             dict.fail("the band's lower edge (" + metres(-bandHeight_) + ") is below the hull's side (in its bilge "
@@ -227,7 +232,7 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
     // the arc, nearly straight, and its cells pass 60 degrees (70 at
     // refinement 1 with 4 cells a half).
     sizes.cellsBetweenKnuckles = 1;
-    sizes.grid = form_->transomStern() || form_->transomBow() ? SectionGrid::cGrid : SectionGrid::hGrid;
+    sizes.grid = form_->flatBottom() ? SectionGrid::cGrid : SectionGrid::hGrid;
     const HullGridLayout layout(sizes, form_->keelCoordinate(), form_->knuckles());
 
     const Index ni = static_cast<Index>(layout.x.size()) - 1, nj = static_cast<Index>(layout.eta.size()) - 1,
@@ -256,19 +261,21 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
         }
     }
     // Beyond a transom the contour's faces meet the block that fills the
-    // section there; beyond a pointed end they lie on the symmetry plane.
+    // section there; beyond a pointed end they lie on the centre plane: the
+    // symmetry patch of a half domain, joined to the mirror image in a full one.
+    const std::string centrePlane = halfDomain_ ? "symmetry" : "";
     const Index keel = layout.keelNode();
     for (Index k = 0; k < nk; ++k)
         for (Index i = 0; i < ni; ++i) {
             const Index f = i + ni * k;
             const bool aftOfStern = i < layout.sternStation, foreOfBow = i >= layout.bowStation;
-            std::string inner = k >= keel ? hullPatch_ : "symmetry";
+            std::string inner = k >= keel ? hullPatch_ : centrePlane;
             if (aftOfStern || foreOfBow)
-                inner = (aftOfStern ? form_->transomStern() : form_->transomBow()) && k >= keel ? "" : "symmetry";
+                inner = (aftOfStern ? form_->transomStern() : form_->transomBow()) && k >= keel ? "" : centrePlane;
             block.setFacePatch(contourSide, f, inner);
             block.setFacePatch(outerSide, f, k < layout.bottomFaces ? "bottom" : "side");
         }
-    const std::string underKeel = layout.grid == SectionGrid::hGrid ? "bottom" : "symmetry";
+    const std::string underKeel = layout.grid == SectionGrid::hGrid ? "bottom" : centrePlane;
     for (Index f = 0; f < block.nSideFaces(bottomSide); ++f) block.setFacePatch(bottomSide, f, underKeel);
     for (Index f = 0; f < block.nSideFaces(topSide); ++f) block.setFacePatch(topSide, f, "top");
     for (Index f = 0; f < block.nSideFaces(aft); ++f) block.setFacePatch(aft, f, "outlet");
@@ -279,19 +286,24 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
     transoms.reserve(2);
     if (form_->transomStern())
         transoms.push_back(transomBlock(*form_, layout, 0, layout.sternStation, layout.sternStation, hullPatch_,
-                                        "outlet", where_ + " (the block behind the stern's transom)"));
+                                        "outlet", centrePlane, where_ + " (the block behind the stern's transom)"));
     if (form_->transomBow())
         transoms.push_back(transomBlock(*form_, layout, layout.bowStation, ni, layout.bowStation, hullPatch_,
-                                        "inlet", where_ + " (the block ahead of the bow's transom)"));
+                                        "inlet", centrePlane, where_ + " (the block ahead of the bow's transom)"));
     for (const auto& t : transoms) blocks.push_back(&t);
+    // A full domain: the half and its mirror image.
+    std::vector<MirroredBlock> images;
+    if (!halfDomain_) {
+        images.reserve(blocks.size());
+        for (const StructuredBlock* b : std::vector<const StructuredBlock*>(blocks)) images.emplace_back(*b);
+        for (const auto& m : images) blocks.push_back(&m);
+    }
 
-    auto mesh = assembleBlocks(blocks, {{hullPatch_, PatchType::wall},
-                                          {"inlet", PatchType::patch},
-                                          {"outlet", PatchType::patch},
-                                          {"side", PatchType::patch},
-                                          {"bottom", PatchType::patch},
-                                          {"top", PatchType::patch},
-                                          {"symmetry", PatchType::symmetry}});
+    std::vector<std::pair<std::string, PatchType>> patches{{hullPatch_, PatchType::wall}, {"inlet", PatchType::patch},
+                                                           {"outlet", PatchType::patch}, {"side", PatchType::patch},
+                                                           {"bottom", PatchType::patch}, {"top", PatchType::patch}};
+    if (halfDomain_) patches.emplace_back("symmetry", PatchType::symmetry);
+    auto mesh = assembleBlocks(blocks, patches);
 
     const QualityReport quality = checkQuality(*mesh);
     if (!quality.errors.empty() || quality.maxNonOrthogonality > maxNonOrthogonality_) {

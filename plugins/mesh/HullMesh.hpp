@@ -1,7 +1,8 @@
 #pragma once
 // hull: a boundary-fitted hexahedral grid around a hull, made from a few
 // numbers (HullGridLayout.hpp draws its lines). Half domain y >= 0 with the
-// centre plane a symmetry patch; the hull's sides run up through the domain
+// centre plane a symmetry patch, or the full domain (halfDomain false: the
+// half and its mirror image); the hull's sides run up through the domain
 // top (keep `air` above the highest crest and spray). Sizes are in metres,
 // the domain in hull lengths; `refinement` scales every cell count but the
 // wall-normal first cell (set it for the y+ the wall model needs).
@@ -12,7 +13,7 @@
 //     "cellsAlongHull": 40, "bandHeight": 0.08, "bandCells": 12, "firstCellHeight": 0.004}
 //
 // Patches: the hull (wall, by its name), inlet (ahead of the bow, x+),
-// outlet (behind the stern, x-), side, bottom, top, symmetry. The grid is
+// outlet (behind the stern, x-), side, bottom, top, symmetry (half domain). The grid is
 // checked as it is made: no cell inside out, non-orthogonality within
 // maxNonOrthogonality; else an input error with the figures.
 #include "mesh/HullForm.hpp"
@@ -36,6 +37,7 @@ private:
     Index cellsAlongHull_, bandCells_;
     double bandHeight_, firstCellHeight_, growth_, nearCellSize_, refinedWidth_, farCellSize_, refinement_;
     double maxNonOrthogonality_;
+    bool halfDomain_ = true;
     std::string where_;
 };
 

@@ -13,20 +13,23 @@ constexpr int aft = 0, fore = 1, centrePlane = 2, topSide = 5;
 }
 
 PointBlock transomBlock(const HullForm& form, const HullGridLayout& layout, Index first, Index last, Index transom,
-                        const std::string& hullPatch, const std::string& endPatch, const std::string& where) {
+                        const std::string& hullPatch, const std::string& endPatch,
+                        const std::string& centrePlanePatch, const std::string& where) {
     const auto& s = layout.s;
     const Index nk = static_cast<Index>(s.size()) - 1;
     // The chine: the contour node nearest the form's chine coordinate, below the band.
     Index chine = 1;
     for (Index k = 1; k < nk; ++k)
         if (std::abs(s[k] - form.chineCoordinate()) < std::abs(s[chine] - form.chineCoordinate())) chine = k;
-    if (chine >= layout.bandFrom)
-        throw InputError(where + ": the hull's chine (contour coordinate " + std::to_string(form.chineCoordinate()) +
-                         ") is not below the band; lower bandHeight");
     const Index nb = chine, ns = nk - chine, ni = last - first;
     PointBlock block({ni, nb, ns}, where);
 
-    const double zBand = s[layout.bandFrom];
+    if (chine >= layout.bandFrom)
+        throw InputError(where + ": the hull's chine (contour coordinate " + std::to_string(form.chineCoordinate()) +
+                         ") is not below the band; lower bandHeight");
+    // The keel's depth below the chine and the bottom's shape fade out of the
+    // section by the band's lower edge: flat layers above.
+    const double fadeTo = s[layout.bandFrom];
     for (Index i = 0; i <= ni; ++i) {
         const double x = layout.x[first + i];
         std::vector<Eigen::Vector2d> c(nk + 1);
@@ -40,12 +43,8 @@ PointBlock transomBlock(const HullForm& form, const HullGridLayout& layout, Inde
         for (Index v = 0; v <= ns; ++v) {
             const Eigen::Vector2d right = c[chine + v];
             const double z = right.y();
-            const double zCentre = chine + v >= layout.bandFrom
-                                       ? z
-                                       : keel.y() + (z - corner.y()) / (zBand - corner.y()) * (zBand - keel.y());
-            const Eigen::Vector2d left(0.0, zCentre);
-            // The bottom's shape fades out by the band's lower edge: flat layers above.
-            const double fade = std::max(0.0, 1.0 - (z - corner.y()) / (zBand - corner.y()));
+            const double fade = std::max(0.0, 1.0 - (z - corner.y()) / (fadeTo - corner.y()));
+            const Eigen::Vector2d left(0.0, z - (corner.y() - keel.y()) * fade);
             // Transfinite interpolation: across between the centre plane and
             // the side, plus the bottom's departure from its chord.
             for (Index u = 0; u <= nb; ++u) {
@@ -56,7 +55,7 @@ PointBlock transomBlock(const HullForm& form, const HullGridLayout& layout, Inde
             }
         }
     }
-    for (Index f = 0; f < block.nSideFaces(centrePlane); ++f) block.setFacePatch(centrePlane, f, "symmetry");
+    for (Index f = 0; f < block.nSideFaces(centrePlane); ++f) block.setFacePatch(centrePlane, f, centrePlanePatch);
     for (Index f = 0; f < block.nSideFaces(topSide); ++f) block.setFacePatch(topSide, f, "top");
     const bool transomFirst = transom == first;
     for (Index f = 0; f < block.nSideFaces(aft); ++f) block.setFacePatch(aft, f, transomFirst ? hullPatch : endPatch);

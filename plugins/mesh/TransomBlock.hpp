@@ -7,9 +7,9 @@
 // side and the top of the centre plane: its lower side meets the main
 // block's contour faces along the bottom, its outer side those along the
 // side, so the two share every point. Inside, transfinite interpolation,
-// with the nodes on the centre plane at the heights of the side's through
-// the band and the bottom's shape faded out below it: the layers stay flat
-// across the section.
+// with the nodes on the centre plane at the heights of the side's from the
+// band's lower edge up and the bottom's shape faded out below it: the
+// layers stay flat across the section.
 #include "HullGridLayout.hpp"
 #include "PointBlock.hpp"
 #include "mesh/HullForm.hpp"
@@ -19,8 +19,10 @@
 namespace numels::mesh {
 
 /// Stations first .. last (grid indices, first < last); the face at station
-/// `transom` (first or last) is the hull's, the other end's `endPatch`.
+/// `transom` (first or last) is the hull's, the other end's `endPatch`, the
+/// centre plane's `centrePlanePatch` ("" in a full domain).
 PointBlock transomBlock(const HullForm& form, const HullGridLayout& layout, Index first, Index last, Index transom,
-                        const std::string& hullPatch, const std::string& endPatch, const std::string& where);
+                        const std::string& hullPatch, const std::string& endPatch,
+                        const std::string& centrePlanePatch, const std::string& where);
 
 }  // namespace numels::mesh

@@ -222,14 +222,12 @@ add_test(NAME errors.runHelpSaysThreads COMMAND ${expectSuccess} "--threads N +r
          ${numels} run --help)
 set_tests_properties(errors.runHelpSaysThreads PROPERTIES LABELS "errors;quick")
 
-# The moving mesh: a misspelt motion or DoF, a slip wall that would move, a mode that has no moving mesh.
+# The moving mesh: a misspelt motion or DoF, a mode that has no moving mesh.
 set(heaving "--set=motion={\"type\":\"prescribed\",\"heave\":{\"type\":\"sine\",\"amplitude\":0.01,\"period\":1}}")
 numels_error_test(misspeltMotion "unknown motion \"prescibed\"; did you mean \"prescribed\""
                   check ${stillWater} "--set=motion={\"type\":\"prescibed\"}")
 numels_error_test(misspeltMotionDof "unknown key \"heav\" for prescribed; did you mean \"heave\""
                   check ${stillWater} "--set=motion={\"type\":\"prescribed\",\"heav\":{\"type\":\"sine\",\"amplitude\":1,\"period\":1}}")
-numels_error_test(slipWallOnAMovingMesh "boundary.walls.U: a slip or symmetry velocity on a moving mesh is not supported yet"
-                  check ${stillWater} ${heaving} "--set=boundary.walls.U=\"slip\"")
 numels_error_test(movingMeshInAModeWithout "motion: a moving mesh is solved by physics.model \"twoPhase\" only so far"
                   check ${base} ${heaving})
 

@@ -6,6 +6,7 @@
 #include "MeshTestSupport.hpp"
 
 #include "StructuredBlock.hpp"
+#include "mesh/FloatingEquilibrium.hpp"
 #include "mesh/Hydrostatics.hpp"
 #include "mesh/MeshQuality.hpp"
 
@@ -279,6 +280,55 @@ TEST(Hydrostatics, HeeledBoxMatchesTheExactFigures) {
     EXPECT_NEAR(heeled.transverseMetacentricRadius, L * width * width * width / 12 / (L * B * T), 1e-12);
     // Without the mirror the half box is seen.
     EXPECT_NEAR(hullHydrostatics(*mesh, {mesh->findPatch("hull")}, WaterPlane{}, false).volume, 0.5 * L * B * T, 1e-14);
+}
+
+TEST(FloatingEquilibrium, BoxFloatsAtItsDraftAndTrimsAsTheWallSidedFormulaSays) {
+    const auto mesh = meshFromJson(boxHullMesh());
+    const double L = 1, B = 0.4, rho = 1000, draft = 0.08;
+    const Index hull = mesh->findPatch("hull");
+    const double mass = rho * L * B * draft;  // floats 2 cm deeper in the mesh than its waterline z = 0
+    const auto level = floatingEquilibrium(*mesh, {hull}, true, mass, Vec3(0, 0, -0.05), rho);
+    EXPECT_NEAR(level.sinkage, -0.1 + draft, 1e-9);
+    EXPECT_NEAR(level.trimDegrees, 0, 1e-7);
+    EXPECT_NEAR(level.heelDegrees, 0, 1e-12);
+    // G 5 cm forward: the bow goes down until B is on the normal through G.
+    // A box is wall-sided: tan(t) (GM + BM tan^2(t) / 2) = xG exactly while
+    // no end leaves the water or meets the deck.
+    const Vec3 G(0.05, 0, -0.05);
+    const auto trimmed = floatingEquilibrium(*mesh, {hull}, true, mass, G, rho);
+    EXPECT_NEAR(rho * trimmed.hydrostatics.volume, mass, 1e-8 * mass);
+    EXPECT_LT((trimmed.hydrostatics.centreOfBuoyancy - G).cross(trimmed.plane.up).norm(), 1e-8);
+    const double BM = L * L / (12 * draft), GM = draft / 2 + BM - (0.1 - 0.05);
+    double t = G.x() / GM;
+    for (int i = 0; i < 50; ++i) t = G.x() / (GM + 0.5 * BM * t * t);
+    EXPECT_NEAR(trimmed.trimDegrees, std::atan(t) * 180 / std::numbers::pi, 1e-6);
+    // The whole hull as meshed cannot carry ten tonnes.
+    const auto sinks = inputErrorOf([&] { floatingEquilibrium(*mesh, {hull}, true, 1e4, G, rho); });
+    EXPECT_NE(sinks.find("does not float"), std::string::npos) << sinks;
+    const auto offCentre = inputErrorOf([&] { floatingEquilibrium(*mesh, {hull}, true, mass, Vec3(0, 0.01, 0), rho); });
+    EXPECT_NE(offCentre.find("off the centre plane"), std::string::npos) << offCentre;
+}
+
+TEST(HullMesh, FullDomainIsTheHalfAndItsMirrorImage) {
+    const auto half = meshFromJson(bargeMesh(0.35, 0.05));
+    const auto full = meshFromJson(bargeMesh(0.35, 0.05, R"(, "halfDomain": false)"));
+    EXPECT_EQ(full->nCells(), 2 * half->nCells());
+    EXPECT_EQ(full->findPatch("symmetry"), -1);
+    double halfVolume = 0, fullVolume = 0;
+    for (double v : half->geometry().V) halfVolume += v;
+    for (double v : full->geometry().V) fullVolume += v;
+    EXPECT_NEAR(fullVolume, 2 * halfVolume, 1e-9 * fullVolume);
+    // The whole hull, not mirrored, displaces what the mirrored half does.
+    EXPECT_NEAR(hullHydrostatics(*full, {full->findPatch("hull")}, WaterPlane{}, false).volume,
+                uprightHydrostatics(*half, "hull").volume, 1e-12);
+    const auto q = checkQuality(*full);
+    EXPECT_TRUE(q.errors.empty());
+    EXPECT_NEAR(q.maxNonOrthogonality, checkQuality(*half).maxNonOrthogonality, 1e-9);
+    // And a full Wigley grid heels: its centre of buoyancy moves to the low side.
+    const auto wigley = meshFromJson(wigleyMesh(0.35, R"(, "halfDomain": false)"));
+    const auto heeled = hullHydrostatics(*wigley, {wigley->findPatch("hull")},
+                                         {Vec3::Zero(), Vec3(0, 0.1, 1).normalized()}, false);
+    EXPECT_LT(heeled.centreOfBuoyancy.y(), -1e-3);
 }
 
 }  // namespace

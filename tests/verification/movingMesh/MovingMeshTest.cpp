@@ -4,7 +4,8 @@
 //   * towed at a constant 1 m/s with its water moving along (U = (1, 0, 0)
 //     inertial): nothing moves relative to the tank, U stays (1, 0, 0) and
 //     alpha as it was, to 1e-9 (Galilean invariance, exact here since the
-//     relative flux is zero);
+//     relative flux is zero), with noSlip walls and with slip walls, whose
+//     normal velocity is the grid's;
 //   * full of water and heaving, swaying and turning in its plane (yaw; sines
 //     of 2 cm and 4°):
 //     the space conservation law of the rigid grid flux keeps alpha at 1 in
@@ -57,6 +58,20 @@ TEST(MovingMesh, TowedTankCarriesItsStillWaterAlong) {
     }
     EXPECT_LT(dU, 1e-9);
     EXPECT_LT(dAlpha, 1e-9);
+}
+
+TEST(MovingMesh, TowedTankWithSlipWallsCarriesItsStillWaterAlong) {
+    // Slip walls on a moving mesh take the grid's normal velocity: the ends
+    // the tank is towed against push the water along with no flux through
+    // them (before, slip was refused on a moving mesh).
+    TwoPhaseRun run("stillWater",
+                    with(tight, {R"(motion={"type":"prescribed","centre":[0.5,0.5,0],"surge":{"type":"constantVelocity","velocity":1}})",
+                                 R"(initial.U={"value":[1,0,0]})", "time.endTime=0.2", R"(boundary.walls.U="slip")"}));
+    run.run();
+    EXPECT_GT(run.loop->steps(), 20);
+    double dU = 0;
+    for (Index c = 0; c < run.mesh->nCells(); ++c) dU = std::max(dU, (run.solver->U()[c] - Vec3(1, 0, 0)).norm());
+    EXPECT_LT(dU, 1e-9);
 }
 
 TEST(MovingMesh, FullTankHeavingSwayingAndTurningKeepsAlphaAtOne) {
