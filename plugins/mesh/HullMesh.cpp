@@ -116,7 +116,8 @@ ParamSpec HullMesh::parameters() {
 
 HullMesh::HullMesh(const MeshSourceContext&, const Dict& dict) : where_(dict.where()) {
     ParamSpec hullSpec;
-    hullSpec.optional("name", ParamType::string, "hull", "", "the hull's patch")
+    hullSpec.optional("name", ParamType::string, "hull", "",
+                      "the hull's patch; a form with a chine or bilge has NAMEBottom and NAMESide, and transoms NAMETransom")
         .required("form", ParamType::object, "", "the hull form: {\"type\": \"wigley\", ...}");
     const Dict hull = dict.sub("hull").validated(hullSpec, "the hull");
     hullPatch_ = hull.get<std::string>("name");
@@ -264,12 +265,23 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
     // section there; beyond a pointed end they lie on the centre plane: the
     // symmetry patch of a half domain, joined to the mirror image in a full one.
     const std::string centrePlane = halfDomain_ ? "symmetry" : "";
+    // The hull's parts: a form with a chine or bilge above its keel has a
+    // bottom and a side, and each transom is a part of its own.
+    const bool twoParts = form_->chineCoordinate() > form_->keelCoordinate();
+    const bool transoms = form_->transomStern() || form_->transomBow();
+    const std::string bottomPatch = twoParts ? hullPatch_ + "Bottom" : hullPatch_;
+    const std::string sidePatch = twoParts || transoms ? hullPatch_ + "Side" : hullPatch_;
+    const std::string transomPatch = hullPatch_ + "Transom";
+    Index bottomNodes = 0;
+    while (twoParts && bottomNodes < static_cast<Index>(layout.s.size()) - 1 &&
+           layout.s[bottomNodes] < form_->chineCoordinate() - 1e-12 * form_->length())
+        ++bottomNodes;
     const Index keel = layout.keelNode();
     for (Index k = 0; k < nk; ++k)
         for (Index i = 0; i < ni; ++i) {
             const Index f = i + ni * k;
             const bool aftOfStern = i < layout.sternStation, foreOfBow = i >= layout.bowStation;
-            std::string inner = k >= keel ? hullPatch_ : centrePlane;
+            std::string inner = k >= keel ? (k - keel < bottomNodes ? bottomPatch : sidePatch) : centrePlane;
             if (aftOfStern || foreOfBow)
                 inner = (aftOfStern ? form_->transomStern() : form_->transomBow()) && k >= keel ? "" : centrePlane;
             block.setFacePatch(contourSide, f, inner);
@@ -282,15 +294,15 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
     for (Index f = 0; f < block.nSideFaces(fore); ++f) block.setFacePatch(fore, f, "inlet");
 
     std::vector<const StructuredBlock*> blocks{&block};
-    std::vector<PointBlock> transoms;
-    transoms.reserve(2);
+    std::vector<PointBlock> transomBlocks;
+    transomBlocks.reserve(2);
     if (form_->transomStern())
-        transoms.push_back(transomBlock(*form_, layout, 0, layout.sternStation, layout.sternStation, hullPatch_,
+        transomBlocks.push_back(transomBlock(*form_, layout, 0, layout.sternStation, layout.sternStation, transomPatch,
                                         "outlet", centrePlane, where_ + " (the block behind the stern's transom)"));
     if (form_->transomBow())
-        transoms.push_back(transomBlock(*form_, layout, layout.bowStation, ni, layout.bowStation, hullPatch_,
+        transomBlocks.push_back(transomBlock(*form_, layout, layout.bowStation, ni, layout.bowStation, transomPatch,
                                         "inlet", centrePlane, where_ + " (the block ahead of the bow's transom)"));
-    for (const auto& t : transoms) blocks.push_back(&t);
+    for (const auto& t : transomBlocks) blocks.push_back(&t);
     // A full domain: the half and its mirror image.
     std::vector<MirroredBlock> images;
     if (!halfDomain_) {
@@ -299,9 +311,13 @@ std::unique_ptr<PolyMesh> HullMesh::build() const {
         for (const auto& m : images) blocks.push_back(&m);
     }
 
-    std::vector<std::pair<std::string, PatchType>> patches{{hullPatch_, PatchType::wall}, {"inlet", PatchType::patch},
-                                                           {"outlet", PatchType::patch}, {"side", PatchType::patch},
-                                                           {"bottom", PatchType::patch}, {"top", PatchType::patch}};
+    std::vector<std::pair<std::string, PatchType>> patches;
+    for (const std::string& part : {bottomPatch, sidePatch}) {
+        const bool listed = !patches.empty() && patches.back().first == part;
+        if (!listed) patches.emplace_back(part, PatchType::wall);
+    }
+    if (transoms) patches.emplace_back(transomPatch, PatchType::wall);
+    for (const char* outer : {"inlet", "outlet", "side", "bottom", "top"}) patches.emplace_back(outer, PatchType::patch);
     if (halfDomain_) patches.emplace_back("symmetry", PatchType::symmetry);
     auto mesh = assembleBlocks(blocks, patches);
 

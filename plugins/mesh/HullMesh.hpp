@@ -12,7 +12,9 @@
 //     "domain": {"ahead": 1, "behind": 2, "side": 1, "depth": 1, "air": 0.15},
 //     "cellsAlongHull": 40, "bandHeight": 0.08, "bandCells": 12, "firstCellHeight": 0.004}
 //
-// Patches: the hull (wall, by its name), inlet (ahead of the bow, x+),
+// Patches: the hull (walls, by its name: NAME for a form of one part, the
+// Wigley's; NAMEBottom, NAMESide and NAMETransom for the parts of a barge;
+// "NAME.*" in case.json takes them all), inlet (ahead of the bow, x+),
 // outlet (behind the stern, x-), side, bottom, top, symmetry (half domain). The grid is
 // checked as it is made: no cell inside out, non-orthogonality within
 // maxNonOrthogonality; else an input error with the figures.

@@ -20,6 +20,7 @@ numels_add_benchmark(NAME scalingBench SOURCES ScalingBench.cpp)
 numels_add_benchmark(NAME distributedBench SOURCES DistributedBench.cpp)
 numels_add_benchmark(NAME waveTankBench SOURCES WaveTankBench.cpp)
 numels_add_benchmark(NAME hullMeshBench SOURCES HullMeshBench.cpp)
+numels_add_benchmark(NAME hullTowBench SOURCES HullTowBench.cpp)
 # The two-phase pressure matrix of the linear-solver unit tests, at benchmark sizes.
 numels_add_benchmark(NAME pressureSolveBench
   SOURCES PressureSolveBench.cpp ${PROJECT_SOURCE_DIR}/tests/unit/linear/TwoPhasePressure.cpp)

@@ -29,7 +29,16 @@ std::string wigleyMesh(double refinement, const std::string& extraKeys = "") {
     return json.str();
 }
 
+// The patches of the hull: "hull", or its parts "hullBottom", "hullSide", "hullTransom".
+std::vector<Index> hullPatches(const PolyMesh& mesh) {
+    std::vector<Index> patches;
+    for (Index p = 0; p < static_cast<Index>(mesh.patches().size()); ++p)
+        if (mesh.patches()[p].name.rfind("hull", 0) == 0) patches.push_back(p);
+    return patches;
+}
+
 HullHydrostatics uprightHydrostatics(const PolyMesh& mesh, const std::string& patch) {
+    if (patch == "hull") return hullHydrostatics(mesh, hullPatches(mesh), WaterPlane{}, true);
     return hullHydrostatics(mesh, {mesh.findPatch(patch)}, WaterPlane{}, true);
 }
 
@@ -182,9 +191,22 @@ TEST(HullMesh, SharpBargeGridHasTheBoxsExactHydrostatics) {
     EXPECT_NEAR(h.wettedArea, L * (B + 2 * T) + 2 * B * T, 1e-12);  // bottom, sides, the two transoms
     double total = 0;
     for (double v : mesh->geometry().V) total += v;
-    const double air = 0.06 * L, box = 10.0 * 3.0 * (3.0 + air);
-    EXPECT_NEAR(total, box - 0.5 * L * B * (T + air), 1e-9 * box);
+    const double top = 0.06 * L, box = 10.0 * 3.0 * (3.0 + top);
+    EXPECT_NEAR(total, box - 0.5 * L * B * (T + top), 1e-9 * box);
     EXPECT_TRUE(checkQuality(*mesh).errors.empty());
+    // Its parts: the bottom (below the bilge's middle), the sides, the transoms.
+    EXPECT_EQ(mesh->patchNames(), (std::vector<std::string>{"hullBottom", "hullSide", "hullTransom", "inlet", "outlet",
+                                                            "side", "bottom", "top", "symmetry"}));
+    auto area = [&](const std::string& name) {
+        const Patch& p = mesh->patches()[mesh->findPatch(name)];
+        double a = 0;
+        for (Index f = p.start; f < p.start + p.size; ++f) a += mesh->geometry().magSf[f];
+        return a;
+    };
+    const double air = 0.06 * L;
+    EXPECT_NEAR(area("hullBottom"), 0.5 * L * B, 1e-12);
+    EXPECT_NEAR(area("hullSide"), L * (T + air), 1e-12);
+    EXPECT_NEAR(area("hullTransom"), 2 * 0.5 * B * (T + air), 1e-12);
 }
 
 TEST(HullMesh, RoundBilgeBargeIsWithinItsBilgeChordsOfTheExactVolume) {
@@ -319,7 +341,7 @@ TEST(HullMesh, FullDomainIsTheHalfAndItsMirrorImage) {
     for (double v : full->geometry().V) fullVolume += v;
     EXPECT_NEAR(fullVolume, 2 * halfVolume, 1e-9 * fullVolume);
     // The whole hull, not mirrored, displaces what the mirrored half does.
-    EXPECT_NEAR(hullHydrostatics(*full, {full->findPatch("hull")}, WaterPlane{}, false).volume,
+    EXPECT_NEAR(hullHydrostatics(*full, hullPatches(*full), WaterPlane{}, false).volume,
                 uprightHydrostatics(*half, "hull").volume, 1e-12);
     const auto q = checkQuality(*full);
     EXPECT_TRUE(q.errors.empty());

@@ -62,5 +62,28 @@ TEST(WigleyTow, StreamStartedPastTheHullKeepsAlphaBounded) {
     EXPECT_LE(maxAlpha, 1 + 1e-6);
 }
 
+TEST(WigleyTow, FreeInHeaveAndPitchStartsFromTheGridsRestPositionAndKeepsItsPlane) {
+    // free.json: the hull towed with heave and pitch free, the mesh moving
+    // with it. The hydrostatics function's rest position: the grid's hull is
+    // short of the exact volume by dV, so it floats dV / A_wp deeper (to
+    // the first order in the waterplane's change: 1 % here).
+    TwoPhaseRun run("wigley/free.json", {"mesh.refinement=0.35", "time.endTime=0.012", "output.progressInterval=0"});
+    run.loop->run();
+    const auto eq = ReferenceTable::read(run.outputDir / "hydrostatics" / "equilibrium.csv");
+    const auto h = ReferenceTable::read(run.outputDir / "history" / "hydrostatics.csv");
+    const double exactVolume = 4.0 / 9.0 * 4 * 0.4 * 0.25;
+    const double deficit = exactVolume - h.column("volume [m3]").front();
+    const double expected = deficit / h.column("waterplane area [m2]").front();
+    std::printf("rest sinkage %.6f m, dV / A_wp %.6f m\n", eq.column("sinkage [m]").front(), expected);
+    EXPECT_NEAR(eq.column("sinkage [m]").front(), expected, 0.02 * expected);
+    EXPECT_NEAR(eq.column("volume [m3]").front(), eq.column("mass [kg]").front() / 998.2, 1e-9);
+    // Towed along x by the table, heave and pitch free: sway, roll and yaw stay exactly zero.
+    const auto body = ReferenceTable::read(run.outputDir / "history" / "hull.csv");
+    // The table's first chord: x = U t^2 / (2 ramp) at t = 0.05 s, linear before.
+    const double t = body.column("t [s]").back(), U = 1.879, ramp = 1.0, first = 0.05;
+    EXPECT_NEAR(body.column("x [m]").back(), t / first * U * first * first / (2 * ramp), 1e-6);  // 6 digits
+    for (const char* held : {"y [m]", "roll [deg]", "yaw [deg]"}) EXPECT_EQ(body.column(held).back(), 0.0) << held;
+}
+
 }  // namespace
 }  // namespace numels::verification
