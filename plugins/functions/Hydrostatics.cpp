@@ -17,21 +17,25 @@ namespace numels::functions {
 
 namespace {
 
-// Whether the mesh is a half domain: a symmetry patch with all its faces on y = 0.
+// Whether the mesh is a half domain: a symmetry patch with all its faces on
+// y = 0 (other symmetry patches, a tank's bottom or side, may lie elsewhere).
 bool hasSymmetryPlaneAtYZero(const mesh::PolyMesh& mesh) {
     const auto& Cf = mesh.geometry().Cf;
     const auto& Sf = mesh.geometry().Sf;
-    bool found = false, all = true;
+    const auto& comm = mesh.communicator();
     for (const auto& patch : mesh.patches()) {
         if (patch.type != mesh::PatchType::symmetry) continue;
+        bool onPlane = true;
         for (Index f = patch.start; f < patch.start + patch.size; ++f) {
-            found = true;
             const double size = std::sqrt(Sf[f].norm());
-            if (std::abs(Cf[f].y()) > 1e-9 * size + 1e-12 || std::abs(Sf[f].normalized().y()) < 1 - 1e-9) all = false;
+            if (std::abs(Cf[f].y()) > 1e-9 * size + 1e-12 || std::abs(Sf[f].normalized().y()) < 1 - 1e-9)
+                onPlane = false;
         }
+        // Every rank decides alike; a rank without faces of the patch does not object.
+        const bool any = comm.max(patch.size > 0 ? 1.0 : 0.0) > 0;
+        if (any && comm.min(onPlane ? 1.0 : 0.0) > 0) return true;
     }
-    const auto& comm = mesh.communicator();
-    return comm.max(found ? 1.0 : 0.0) > 0 && comm.min(all ? 1.0 : 0.0) > 0;
+    return false;
 }
 
 }  // namespace

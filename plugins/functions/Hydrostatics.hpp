@@ -5,7 +5,7 @@
 // body's on a mesh that moves with it), wetted and waterplane areas, centre
 // of flotation, KB, BM_T and BM_L, and with a centre of gravity the
 // metacentric heights GM = KB + BM - KG. A half hull, whose mesh has a
-// symmetry patch on y = 0, is mirrored unless "mirror" says otherwise.
+// symmetry patch all on y = 0, is mirrored unless "mirror" says otherwise.
 // One row a step in output/history/<name>.csv. With a mass (and the
 // water's density) it also finds, once, the free-floating position of the
 // hull as meshed (mesh/FloatingEquilibrium.hpp): sinkage, trim and heel in

@@ -1,1 +1,2 @@
 numels_add_verification_test(NAME hullsVerification SOURCES WigleyTest.cpp)
+numels_add_verification_test(NAME hullsLongVerification SOURCES DtcLongTest.cpp LABELS long)
