@@ -44,6 +44,9 @@ ParamSpec AlphaEquation::parameters(int weightUpdates) {
                   "iterations that re-evaluate the scheme's weights; later ones keep them fixed")
         .optional("boundTolerance", ParamType::number, 3e-7, "",
                   "and no cell's alpha out of [0, 1] by more than this where the iterations still move it")
+        .optional("limiter", ParamType::boolean, true, "",
+                  "bound alpha to [0, 1] by limiting the part of each face flux beyond upwind where a step "
+                  "would leave it (Zalesak's flux-corrected transport, as interFoam's MULES; AlphaFluxLimiter.hpp)")
         .optional("andersonHistory", ParamType::integer, 3, "",
                   "earlier corrections Anderson-mixed into each one (0: the plain iteration)")
         .choice("initialGuess", {"explicitStep", "oldTime"}, "explicitStep",
@@ -54,9 +57,11 @@ ParamSpec AlphaEquation::parameters(int weightUpdates) {
 AlphaEquation::AlphaEquation(fields::CellField<double>& alpha, std::unique_ptr<fvm::FaceInterpolation> scheme,
                              double theta, const Dict& settings)
     : alpha_(alpha), mesh_(alpha.mesh()), scheme_(std::move(scheme)), theta_(theta), halo_(alpha.mesh()),
-      mixing_(settings.get<int>("andersonHistory"), alpha.mesh().nOwnedCells(), alpha.mesh().communicator()) {
+      mixing_(settings.get<int>("andersonHistory"), alpha.mesh().nOwnedCells(), alpha.mesh().communicator()),
+      fluxLimiter_(alpha.mesh()) {
     tolerance_ = settings.get<double>("tolerance");
     boundTolerance_ = settings.get<double>("boundTolerance");
+    limiter_ = settings.get<bool>("limiter");
     maxIterations_ = settings.get<int>("maxIterations");
     sweeps_ = settings.get<int>("sweeps");
     weightUpdates_ = settings.get<int>("weightUpdates");
@@ -113,6 +118,7 @@ void AlphaEquation::faceFraction(std::span<const double> flux, double deltaT, st
 
 void AlphaEquation::beginStep(std::span<const double> fluxOld, double deltaT) {
     std::copy(alpha_.values().begin(), alpha_.values().end(), alphaOld_.begin());
+    fluxOld_.assign(fluxOld.begin(), fluxOld.end());
     boundaryInflow(inflowOld_);
     if (theta_ >= 1.0) {
         std::fill(faceFluxOld_.begin(), faceFluxOld_.end(), 0.0);
@@ -210,6 +216,9 @@ void AlphaEquation::solve(std::span<const double> fluxNew, double deltaT) {
     if (theta_ > 0.0) fvm::convectiveFaceFlux(mesh_, fluxNew, alphaIter_, beta_, inflow_, alphaFlux_);
     else std::fill(alphaFlux_.begin(), alphaFlux_.end(), 0.0);
     parallel::forEach(nF, [&](Index f) { alphaFlux_[f] = theta_ * alphaFlux_[f] + (1.0 - theta_) * faceFluxOld_[f]; });
+    limitedFaces_ = limiter_ ? fluxLimiter_.limit(alphaOld_, fluxOld_, fluxNew, inflowOld_, inflow_, theta_, deltaT,
+                                                  boundTolerance_, alphaFlux_)
+                             : 0;
     fvm::netOutflow(mesh_, alphaFlux_, div_);
     parallel::forEach(nC, [&](Index c) { alpha_[c] = alphaOld_[c] - deltaT / V[c] * div_[c]; });
     halo_.update(alpha_.values());  // the outer ghost layer's face fluxes are not its owner's

@@ -24,6 +24,7 @@
 #include "fields/CellField.hpp"
 #include "fvm/ConvectionKernels.hpp"
 #include "fvm/FaceInterpolation.hpp"
+#include "algorithm/AlphaFluxLimiter.hpp"
 #include "linear/AndersonMixing.hpp"
 #include "linear/LinearSolver.hpp"
 #include "parallel/HaloExchange.hpp"
@@ -64,6 +65,8 @@ public:
     const linear::SolveStats* statsPointer() const { return &stats_; }
     double residual() const { return residual_; }
     double theta() const { return theta_; }
+    /// Faces whose alpha flux the bounding limiter changed in the last step (0: none).
+    long limitedFaces() const { return limitedFaces_; }
 
     /// Wall time of the gradients and the scheme's weights, and of the rest [s].
     double interpolationSeconds() const { return interpolationSeconds_; }
@@ -85,15 +88,18 @@ private:
     double theta_, tolerance_, boundTolerance_;
     int maxIterations_, sweeps_, weightUpdates_;
     bool explicitGuess_;
+    bool limiter_;
 
     // Work arrays, sized once.
     std::vector<double> alphaOld_, faceFluxOld_, divOld_, divNew_, residualCells_, delta_, alphaIter_, beta_;
     std::vector<double> lastStep_;  ///< how far the last iteration moved each cell's alpha
-    std::vector<double> inflowOld_, inflow_, boundary_, alphaFlux_, div_;
+    std::vector<double> inflowOld_, inflow_, boundary_, alphaFlux_, div_, fluxOld_;
     std::vector<Vec3> grad_;
     fvm::ConvectionOperator jacobian_;
     parallel::HaloExchange halo_;
     linear::AndersonMixing mixing_;
+    AlphaFluxLimiter fluxLimiter_;
+    long limitedFaces_ = 0;
     int iterations_ = 0;
     double residual_ = 0;
     linear::SolveStats stats_{};

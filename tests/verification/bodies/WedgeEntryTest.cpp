@@ -102,5 +102,22 @@ TEST(WedgeEntry, AtConstantSpeedForceAndWettedWidthLieBetweenVonKarmanAndWagner)
     EXPECT_GE(samples, 5);
 }
 
+TEST(WedgeEntry, CicsamStaysBoundedThroughTheImpact) {
+    // The free-falling wedge of the case with CICSAM in place of its HRIC:
+    // without the bounding limiter of the alpha flux (AlphaFluxLimiter.hpp)
+    // CICSAM left [0, 1] at the knuckle and the run stopped at step 11,
+    // whatever the time step; with it the whole drop runs in bounds.
+    TwoPhaseRun run("wedgeEntry", {"schemes.convection.alpha=CICSAM", "time.endTime=0.006"});
+    double lowest = 0, highest = 1;
+    while (run.loop->step()) {
+        lowest = std::min(lowest, run.solver->minAlpha());
+        highest = std::max(highest, run.solver->maxAlpha());
+    }
+    std::printf("%ld steps, alpha [%.3g, 1%+.3g]\n", run.loop->steps(), lowest, highest - 1);
+    EXPECT_GT(run.loop->steps(), 40);
+    EXPECT_GE(lowest, -1e-6);
+    EXPECT_LE(highest, 1 + 1e-6);
+}
+
 }  // namespace
 }  // namespace numels::verification::wedgeEntry

@@ -3,9 +3,10 @@
 // by etc/dtc-mesh.sh when cases/dtc/constant/polyMesh is missing; that
 // needs OpenFOAM, etc/install-openfoam.sh). The `openfoam` source reads its
 // polyhedra and its 70-degree faces, and five steps of the towed hull run
-// with alpha bounded by upwind (CICSAM and HRIC leave [0, 1] on this grid
-// by 7e-2 and 3e-2 within five steps: README.md, known gaps) and the water
-// kept; at t = 0 the hull's pressure force is the buoyancy of its faceted
+// with CICSAM alpha in bounds (without the bounding limiter of the alpha
+// flux, AlphaFluxLimiter.hpp, it left [0, 1] by 6.6e-2 within five steps,
+// HRIC by 3.1e-2; upwind stayed within 4e-8) and the water kept; at t = 0
+// the hull's pressure force is the buoyancy of its faceted
 // volume (the hydrostatics function's, mirrored): 2.0e-3 apart here, where
 // the hull mesher's grid of the Wigley hull gives 2e-5 (WigleyTest.cpp).
 #include "CaseRunner.hpp"
@@ -18,13 +19,13 @@
 namespace numels::verification {
 namespace {
 
-TEST(Dtc, SnappyHexMeshGridOfARealHullRunsWithAlphaBounded) {
+TEST(Dtc, SnappyHexMeshGridOfARealHullRunsWithCicsamBounded) {
     const auto polyMesh = casesDir() / "dtc" / "constant" / "polyMesh";
     if (!std::filesystem::exists(polyMesh / "faces")) {
         const std::string script = (casesDir().parent_path() / "etc" / "dtc-mesh.sh").string();
         ASSERT_EQ(std::system(("bash " + script).c_str()), 0) << "etc/dtc-mesh.sh failed (OpenFOAM installed?)";
     }
-    TwoPhaseRun run("dtc", {"time.endTime=0.003", "output.progressInterval=0", "schemes.convection.alpha=upwind"});
+    TwoPhaseRun run("dtc", {"time.endTime=0.003", "output.progressInterval=0"});
     // snappyHexMesh's grid: polyhedra beside hexahedra, faces past 60 degrees.
     Index polyhedra = 0;
     for (Index c = 0; c < run.mesh->nCells(); ++c) polyhedra += run.mesh->cellFaces()[c].size() != 6;

@@ -37,10 +37,10 @@ template <class Run> Plate runPlate(const std::vector<std::string>& overrides) {
     run.loop->run();  // with the output: the forces and yPlus histories
     const auto plate = ReferenceTable::read(run.outputDir / "history" / "plate.csv");
     const auto wall = ReferenceTable::read(run.outputDir / "history" / "yPlus.csv");
-    const double rho = 1000, U = 1, L = 1, span = 0.01;
+    const double rhoPlate = 1000, U = 1, L = 1, span = 0.01;
     const double tau = wall.column("plate tau_w mean [Pa]").back();
-    return {plate.column("drag [N]").back() / (0.5 * rho * U * U * L * span), wall.column("plate y+ mean").back(),
-            std::sqrt(tau / rho)};
+    return {plate.column("drag [N]").back() / (0.5 * rhoPlate * U * U * L * span), wall.column("plate y+ mean").back(),
+            std::sqrt(tau / rhoPlate)};
 }
 
 Plate runPlate(const std::vector<std::string>& overrides) { return runPlate<FlowRun>(overrides); }
@@ -69,11 +69,11 @@ TEST(FlatPlate, SmoothWallWithBaldwinLomaxFollowsTheIttcLineAtReynolds1e7) {
 }
 
 TEST(FlatPlate, RoughWallWithBaldwinLomaxNearsSchlichtingsFullyRoughPlate) {
-    const double ks = 1e-4, nu = 1e-8;
+    const double ks = 1e-4, nuWater = 1e-8;
     const Plate p = runPlate({"physics.phase1.nu=1e-8", R"(walls.plate={"type": "roughWall", "ks": 1e-4, "Cs": 0.26})",
                               "turbulence=BaldwinLomax"});
     const double schlichting = std::pow(1.89 + 1.62 * std::log10(1.0 / ks), -2.5);
-    const double ksPlus = ks * p.uTau / nu;
+    const double ksPlus = ks * p.uTau / nuWater;
     RecordProperty("Cf", std::to_string(p.Cf));
     RecordProperty("CfSchlichting", std::to_string(schlichting));
     RecordProperty("ksPlus", std::to_string(ksPlus));
