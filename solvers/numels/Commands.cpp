@@ -28,7 +28,7 @@ constexpr const char* usage =
     "                                          read and validate everything, print mesh quality; solve nothing;\n"
     "                                          --ranks N also shows the decomposition for N ranks\n"
     "  numels mesh CASE [--set KEY=VALUE]...   build the mesh, print its quality, write it (VTU) and its\n"
-    "                                          walls (STL) to CASE/output/mesh; solve nothing\n"
+    "                                          boundary patches (STL) to CASE/output/mesh; solve nothing\n"
     "  numels list [FAMILY [NAME]]             plugin families, their names, a plugin's parameters\n"
     "  numels list SECTION                     a section's keys (case, time, output, physics, schemes, solvers)\n"
     "  numels COMMAND --help                   a command's options and exit status\n"

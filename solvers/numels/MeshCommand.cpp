@@ -38,7 +38,7 @@ int meshCommand(const CaseArguments& args, registry::PluginLoader& loader) {
     std::cout << "wrote " << (dir / "mesh.vtu").string() << " (cell arrays volume, nonOrthogonality [deg])\n";
     for (Index p = 0; p < static_cast<Index>(mesh->patches().size()); ++p) {
         const auto& patch = mesh->patches()[p];
-        if (patch.type != mesh::PatchType::wall) continue;
+        if (patch.type == mesh::PatchType::empty || patch.type == mesh::PatchType::halo || patch.size == 0) continue;
         const auto file = dir / (patch.name + ".stl");
         io::writeStl(*mesh, {p}, file);
         std::cout << "wrote " << file.string() << " (" << patch.size << " faces)\n";

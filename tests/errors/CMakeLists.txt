@@ -337,3 +337,9 @@ numels_error_test(waveInletWithoutAWave "waveAlpha needs a wave: add a \"wave\" 
                   check ${PROJECT_SOURCE_DIR}/cases/stillWater --set boundary.walls.alpha=waveAlpha)
 numels_error_test(waveInAModeWithoutAFreeSurface "wave: this section is solved by physics.model \"twoPhase\" only so far"
                   check ${base} "--set=wave={\"type\":\"airy\",\"height\":0.1,\"period\":1,\"depth\":1}")
+
+# numels mesh: the hull mesher's grid and its hull written without solving.
+add_test(NAME errors.meshCommandWritesTheGridAndTheHull
+         COMMAND ${expectSuccess} "wrote .*/output/mesh/hull\\.stl \\([0-9]+ faces\\)" ${numels} mesh
+                 ${PROJECT_SOURCE_DIR}/cases/wigley --set mesh.refinement=0.35)
+set_tests_properties(errors.meshCommandWritesTheGridAndTheHull PROPERTIES LABELS "errors;quick")
