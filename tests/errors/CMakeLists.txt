@@ -343,3 +343,8 @@ add_test(NAME errors.meshCommandWritesTheGridAndTheHull
          COMMAND ${expectSuccess} "wrote .*/output/mesh/hull\\.stl \\([0-9]+ faces\\)" ${numels} mesh
                  ${PROJECT_SOURCE_DIR}/cases/wigley --set mesh.refinement=0.35)
 set_tests_properties(errors.meshCommandWritesTheGridAndTheHull PROPERTIES LABELS "errors;quick")
+
+# The hydrostatics function: a mass for the floating position needs its centre of gravity and the water's density.
+numels_error_test(hydrostaticsMassWithoutDensity "output.functions\\[0\\].mass: a mass needs \"centreOfGravity\" and \"rho\""
+                  check ${PROJECT_SOURCE_DIR}/cases/wigley --set mesh.refinement=0.35
+                  "--set=output.functions=[{\"type\":\"hydrostatics\",\"name\":\"h\",\"patches\":[\"hull\"],\"mass\":177}]")
